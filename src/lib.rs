@@ -4,31 +4,23 @@
 //! Grossoni et al., "Modelling railway ballasted track settlement in vehicle-track
 //! interaction analysis" (the paper, `shared/paper.txt`).
 //!
-//! The pipeline in a paragraph: a [`track`] (rail beam on discrete sleeper supports,
-//! trackbed stiffness sleeper by sleeper, an initial vertical irregularity) and a
-//! [`vehicle`] (half a bogie, two wheels, Hertzian [`contact`]) are integrated in time by
-//! [`dynamics`] for one passage, which yields each sleeper's peak response. A
-//! [`settlement`] law turns that response into the permanent settlement of ΔN load cycles;
-//! the new sleeper levels change the track geometry and the next passage's dynamic loads.
-//! [`model`] is that loop as a co-simulation component (passages in simulation time), still
-//! free of FMI; [`fmi2`] is the thin FMI 2.0 layer that exports it as `TrackSettlement.fmu`;
-//! [`master`] drives any such FMU through the long-term ΔN loop.
-//!
-//! SI units everywhere inside; laws whose published constants assume other units convert
-//! at their own edge and say so.
+//! This is the top of the workspace (README.md "Architecture"): the CLI's library. It
+//! re-exports the crates under the paths the CLI and the tests use:
+//! * the physics (tracksettle-physics): [`track`], [`vehicle`], [`contact`], [`dynamics`],
+//!   [`settlement`], [`model`] (the FMI-free co-simulation model), and the [`error`] type;
+//! * [`fmi2`]: the FMI 2.0 export (tracksettle-fmi2, the FMU's library) with the
+//!   version-neutral FMU parts (tracksettle-fmu: `fmi2::vars`, `fmi2::package`, …);
+//! * [`master`]: the co-simulation master (tracksettle-master), which depends on no physics;
+//! * [`plot`]: the figures' charts, and [`packager`]: the master's [`master::session::Packager`]
+//!   implemented with the FMU crate.
 
-pub mod contact;
-pub mod dynamics;
-pub mod error;
-pub mod fmi2;
-pub mod master;
-pub mod model;
+pub mod packager;
 pub mod plot;
-pub mod settlement;
-pub mod track;
-pub mod vehicle;
 
-pub use error::{Error, Result};
+pub use tracksettle_fmi2 as fmi2;
+pub use tracksettle_master as master;
+pub use tracksettle_physics::{
+    contact, dynamics, error, model, settlement, track, vehicle, Error, Result, GRAVITY,
+};
 
-/// Standard gravity [m/s²] (CGPM 1901), used for static wheel loads: P = axleLoad·g/2.
-pub const GRAVITY: f64 = 9.80665;
+pub use packager::{FmuPackager, FMU_LIBRARY};

@@ -1,4 +1,4 @@
-//! The shared library itself (target/<profile>/libtracksettle.so, the FMU's binary): every
+//! The shared library itself (libtracksettle_fmi2.so, crates/fmi2, the FMU's binary): every
 //! function of the FMI 2.0 CS API is exported under its C name, and an instance runs a passage
 //! through the dlopened symbols.
 
@@ -12,19 +12,16 @@ use tracksettle::fmi2::machine::TABLE;
 use tracksettle::fmi2::resources::dir_to_uri;
 
 fn library_path() -> PathBuf {
-    // The test executable is target/<profile>/deps/fmi_cdylib-…; the cdylib target/<profile>/.
+    // The test executable is target/<profile>/deps/fmi_cdylib-…; cargo builds the cdylib of
+    // the tracksettle-fmi2 dependency next to it.
     let exe = std::env::current_exe().unwrap();
-    exe.parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("libtracksettle.so")
+    exe.parent().unwrap().join(tracksettle::FMU_LIBRARY)
 }
 
 #[test]
 fn every_cs_function_is_exported() {
     let lib = unsafe { libloading::Library::new(library_path()) }
-        .expect("libtracksettle.so (cargo builds it with the tests)");
+        .expect("libtracksettle_fmi2.so (cargo builds it with the tests)");
     for (_, name, _) in TABLE {
         let sym = format!("fmi2{name}\0");
         let f: Result<libloading::Symbol<*const ()>, _> = unsafe { lib.get(sym.as_bytes()) };

@@ -1,5 +1,7 @@
 //! Run configurations: the shipped case-study configurations are complete and valid, and
-//! every kind of mistake is refused with the offending key's full name.
+//! every kind of mistake is refused with the offending key's full name. (The law constants'
+//! names and ranges are the FMU's: tests/master_fmu.rs checks them against its
+//! modelDescription.)
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -51,11 +53,6 @@ fn errors_name_the_bad_key() {
         ("sigmaU = 1.12e6", "sigmaU = -1.0", "law.semi.sigmaU"),
         ("sigmaU = 1.12e6", "sigmaU = 1.0e5", "law.semi.sigmaU"), // below sigmaT0
         ("sigmaU = 1.12e6", "sigmaU = \"high\"", "law.semi.sigmaU"),
-        (
-            "sigmaT0 = 1.4e5",
-            "sigmaT0 = 1.4e5\nsigmaQ = 3",
-            "law.semi.sigmaQ",
-        ),
         ("[law.semi]", "[law.semii]", "law.semii"),
         ("speed = 20.0", "speed = 0.0", "vehicle.speed"),
         ("speed = 20.0", "speed = 20.0\ncolour = 3", "vehicle.colour"),
@@ -107,18 +104,6 @@ fn errors_name_the_bad_key() {
             "replacing {from:?} by {to:?}: error {e:?} does not name {key}"
         );
     }
-}
-
-#[test]
-fn law_constants_are_checked_against_the_law_table() {
-    // Sato's b outside its range, Guérin's unknown constant.
-    let e = error_of(&BASE.replace("[law.semi]", "[law.sato]\nb = -4\n[law.semi]"));
-    assert!(e.contains("law.sato.b"), "{e}");
-    let e = error_of(&BASE.replace("[law.semi]", "[law.guerin]\nslope = 1\n[law.semi]"));
-    assert!(
-        e.contains("law.guerin.slope") && e.contains("coefficient"),
-        "{e}"
-    );
 }
 
 #[test]

@@ -6,13 +6,14 @@
 //! returns without checking anything.
 
 use std::path::{Path, PathBuf};
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 
 use tracksettle::master::config::Config;
 use tracksettle::master::output::{read_history, read_sleepers, OutDir};
 use tracksettle::master::runner::RunOptions;
-use tracksettle::master::session;
+use tracksettle::master::session::{self, Packager};
+use tracksettle::FmuPackager;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -42,8 +43,12 @@ fn small_track() -> PathBuf {
         .clone()
 }
 
-fn packager() -> PathBuf {
-    PathBuf::from(env!("CARGO_BIN_EXE_tracksettle"))
+/// The project's packager around the FMU library cargo built next to this test.
+fn packager() -> Arc<FmuPackager> {
+    let exe = std::env::current_exe().unwrap();
+    Arc::new(FmuPackager::new(
+        exe.parent().unwrap().join(tracksettle::FMU_LIBRARY),
+    ))
 }
 
 /// The small-track FMU, built once per test process (None, with a message, if impossible).
@@ -53,7 +58,7 @@ fn small_fmu() -> Option<&'static PathBuf> {
         // One fixed path, rebuilt by every test process (the packager writes it atomically),
         // so repeated runs do not pile up FMUs.
         let out = work().join("small12.fmu");
-        match session::build_fmu(&packager(), &small_track(), &out) {
+        match packager().package(&small_track(), &out) {
             Ok(()) => Some(out),
             Err(e) => {
                 eprintln!("SKIPPED: the test FMU cannot be built: {e}");
@@ -212,6 +217,32 @@ fn bad_values_are_refused_with_their_key() {
 }
 
 #[test]
+fn law_constants_are_checked_against_the_fmus_model_description() {
+    let Some(fmu) = small_fmu() else { return };
+    let fixed = "kind = \"fixed\"\ndeltaN = 100";
+    // Sato's b outside its range: the FMU refuses it, named by its configuration key.
+    let cfg = config("sato", 1000, fixed, "[law.sato]\nb = -4");
+    let e = session::run(&cfg, fmu, &opts(&out("bad-law-value")))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("law.sato.b"), "{e}");
+    // Constants the FMU does not have: refused before any is set, listing the FMU's.
+    for (table, key, known) in [
+        ("guerin", "slope", "coefficient"),
+        ("semi", "sigmaQ", "sigmaU"),
+    ] {
+        let cfg = config("guerin", 1000, fixed, &format!("[law.{table}]\n{key} = 3"));
+        let e = session::run(&cfg, fmu, &opts(&out("bad-law-name")))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains(&format!("law.{table}.{key}")) && e.contains(known),
+            "{e}"
+        );
+    }
+}
+
+#[test]
 fn a_configuration_for_another_track_gets_its_own_fmu() {
     let Some(fmu) = small_fmu() else { return };
     let other = work().join(format!("small7-{}.csv", std::process::id()));
@@ -222,7 +253,7 @@ fn a_configuration_for_another_track_gets_its_own_fmu() {
     std::fs::write(&other, s).unwrap();
     let mut cfg = config("guerin", 1000, "kind = \"fixed\"\ndeltaN = 500", "");
     assert_eq!(
-        session::resolve_fmu(&cfg, fmu, Some(&packager()), &work()).unwrap(),
+        session::resolve_fmu(&cfg, fmu, Some(&*packager()), &work()).unwrap(),
         *fmu
     );
     cfg.track = Some(other.clone());
@@ -232,9 +263,9 @@ fn a_configuration_for_another_track_gets_its_own_fmu() {
         .to_string();
     assert!(e.contains("small7"), "{e}");
     let cache = out("cache");
-    let built = session::resolve_fmu(&cfg, fmu, Some(&packager()), &cache).unwrap();
+    let built = session::resolve_fmu(&cfg, fmu, Some(&*packager()), &cache).unwrap();
     assert_ne!(built, *fmu);
-    assert!(session::fmu_has_track(&built, &other).unwrap());
+    assert!(session::fmu_has_track(&built, &packager().track_stiffness(&other).unwrap()).unwrap());
     assert_eq!(session::fmu_stiffness(&built).unwrap().len(), 7);
     let dir = out("seven");
     let s = session::run(&cfg, &built, &opts(&dir)).unwrap();

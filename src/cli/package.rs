@@ -5,10 +5,9 @@
 use std::io::Write as _;
 use std::path::PathBuf;
 
-use tracksettle::fmi2::package::{self, write_fmu, FmuConfig, PackageFiles};
+use tracksettle::fmi2::package::{self, FmuConfig};
 use tracksettle::fmi2::vars::{self, VarTable};
 use tracksettle::model::{Model, StepOutcome};
-use tracksettle::vehicle::{VehicleParams, VehiclePreset};
 use tracksettle::{Error, Result};
 
 /// Where the track, vehicle and law defaults of an FMU come from.
@@ -36,7 +35,7 @@ pub struct PackageArgs {
     /// Output path of the .fmu (or of modelDescription.xml with --model-description-only).
     #[arg(short, long, default_value = "fmu/TrackSettlement.fmu")]
     pub output: PathBuf,
-    /// The cdylib to package (default: libtracksettle.so next to this executable).
+    /// The cdylib to package (default: libtracksettle_fmi2.so next to this executable).
     #[arg(long)]
     pub binary: Option<PathBuf>,
     /// Write only modelDescription.xml (e.g. to regenerate modelDescription/modelDescription.xml).
@@ -79,24 +78,28 @@ fn config_and_track_file(source: &ModelSource) -> Result<(FmuConfig, (String, Ve
     )
 }
 
-/// libtracksettle.so next to the running executable (target/release/ after cargo build).
-fn default_binary() -> Result<PathBuf> {
+/// libtracksettle_fmi2.so next to the running executable (target/release/ after cargo
+/// build; target/release/deps/ when cargo built it only as the CLI's dependency): the newest.
+pub(crate) fn default_binary() -> Result<PathBuf> {
     let exe = std::env::current_exe()?;
     let dir = exe
         .parent()
         .ok_or_else(|| Error::input(exe.display(), "has no parent directory"))?;
-    for candidate in [
-        dir.join("libtracksettle.so"),
-        dir.join("../libtracksettle.so"),
-    ] {
-        if candidate.is_file() {
-            return Ok(candidate);
-        }
-    }
-    Err(Error::input(
-        dir.join("libtracksettle.so").display(),
-        "the FMU binary is missing: run `cargo build --release` first, or pass --binary PATH",
-    ))
+    let modified = |p: &PathBuf| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    [
+        dir.join(tracksettle::FMU_LIBRARY),
+        dir.join("deps").join(tracksettle::FMU_LIBRARY),
+        dir.join("..").join(tracksettle::FMU_LIBRARY),
+    ]
+    .into_iter()
+    .filter(|c| c.is_file())
+    .max_by_key(modified)
+    .ok_or_else(|| {
+        Error::input(
+            dir.join(tracksettle::FMU_LIBRARY).display(),
+            "the FMU binary is missing: run `cargo build --release` first, or pass --binary PATH",
+        )
+    })
 }
 
 pub fn run(a: PackageArgs) -> Result<()> {
@@ -117,24 +120,7 @@ pub fn run(a: PackageArgs) -> Result<()> {
         Some(b) => b,
         None => default_binary()?,
     };
-    let mut extra = Vec::new();
-    extra.push((format!("track/{track_name}"), track_bytes));
-    for (name, preset) in [
-        ("class91", VehiclePreset::Class91),
-        ("freight", VehiclePreset::Freight),
-    ] {
-        let json = serde_json::to_string_pretty(&VehicleParams::preset(preset))
-            .map_err(|e| Error::input(name, e.to_string()))?;
-        extra.push((format!("vehicles/{name}.json"), json.into_bytes()));
-    }
-    write_fmu(
-        &a.output,
-        &config,
-        &PackageFiles {
-            binary: &binary,
-            extra_resources: extra,
-        },
-    )?;
+    package::package_fmu(&a.output, &config, (track_name, track_bytes), &binary)?;
     let size = std::fs::metadata(&a.output).map(|m| m.len()).unwrap_or(0);
     println!(
         "wrote {} ({} sleepers, {} variables, {:.1} MB)",

@@ -2,11 +2,13 @@
 //! case-study comparison). The work is in `tracksettle::master`.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 use std::time::Duration;
 
 use tracksettle::master::output::OutDir;
 use tracksettle::master::runner::RunOptions;
 use tracksettle::master::{session, study, Config};
+use tracksettle::FmuPackager;
 
 #[derive(clap::Args, Debug)]
 pub struct RunArgs {
@@ -83,8 +85,12 @@ fn check_fmu_archive(fmu: &std::path::Path) -> tracksettle::Result<()> {
     Ok(())
 }
 
-fn packager() -> Option<PathBuf> {
-    std::env::current_exe().ok()
+/// The packager for FMUs of other tracks: the cdylib next to this executable (its absence
+/// is reported only if an FMU has to be built).
+fn packager() -> Arc<FmuPackager> {
+    let binary = super::package::default_binary()
+        .unwrap_or_else(|_| PathBuf::from(tracksettle::FMU_LIBRARY));
+    Arc::new(FmuPackager::new(binary))
 }
 
 pub fn run(a: RunArgs) -> tracksettle::Result<()> {
@@ -98,7 +104,7 @@ pub fn run(a: RunArgs) -> tracksettle::Result<()> {
         PathBuf::from("out").join(stem)
     });
     let out = OutDir::create(&out_dir)?;
-    let fmu = session::resolve_fmu(&cfg, &a.fmu, packager().as_deref(), &out_dir)?;
+    let fmu = session::resolve_fmu(&cfg, &a.fmu, Some(&*packager()), &out_dir)?;
     check_fmu_archive(&fmu)?;
     let mut opts = RunOptions::new(out);
     opts.progress = !a.quiet;
@@ -142,7 +148,7 @@ pub fn study(a: StudyArgs) -> tracksettle::Result<()> {
         out: out.clone(),
         threads: a.threads.max(1),
         cycles: a.cycles,
-        packager: packager(),
+        packager: Some(packager()),
         quiet: a.quiet,
         report_only: a.report_only,
     };

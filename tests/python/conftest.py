@@ -31,7 +31,7 @@ def default_fmu(built):
 def package(track, out, *extra):
     subprocess.run(
         [TRACKSETTLE, "package", "--track", track, "-o", out,
-         "--binary", os.path.join(ROOT, "target", "release", "libtracksettle.so"), *extra],
+         "--binary", os.path.join(ROOT, "target", "release", "libtracksettle_fmi2.so"), *extra],
         check=True, cwd=ROOT, stdout=subprocess.DEVNULL,
     )
     return out

@@ -196,7 +196,7 @@ pub enum ScheduleConfig {
         #[serde(rename = "deltaN")]
         delta_n: f64,
     },
-    /// Step doubling with saved FMU states; see [`crate::master::schedule`].
+    /// Step doubling with saved FMU states; see [`crate::schedule`].
     Adaptive(AdaptiveConfig),
 }
 
@@ -613,11 +613,9 @@ impl Config {
         if let Some(u) = v.unsprung_mass {
             range("vehicle.unsprungMass", u, 1.0, 10_000.0)?;
         }
-        for (law, consts) in self.law.tables() {
-            for (k, val) in consts {
-                check_law_constant(law, k, *val)?;
-            }
-        }
+        // The law constants' names and ranges are the FMU's: checked against its
+        // modelDescription when the FMU is initialised (`check_law_constant`), by the FMU
+        // itself when set.
         if let (Some(u), Some(t)) = (self.law.semi.get("sigmaU"), self.law.semi.get("sigmaT0")) {
             if u <= t {
                 return Err(Error::invalid(
@@ -697,55 +695,34 @@ impl Config {
 }
 
 /// The FMU variable a `[law.<law>]` key sets: `settlement.<law>.<key>` (the names of the
-/// FMU's law parameters, see [`crate::settlement::law_parameters`]).
+/// FMU's law parameters in its modelDescription).
 pub fn law_variable(law: &str, key: &str) -> String {
     format!("settlement.{law}.{key}")
 }
 
-/// Check one law constant against the project's parameter table (name, range, integer),
-/// naming the configuration key `law.<law>.<key>` in errors.
-pub fn check_law_constant(law: &str, key: &str, value: f64) -> Result<()> {
-    let path = format!("law.{law}.{key}");
+/// A `[law.<law>]` key must name one of the FMU's law constants: `fmu_variables` are the
+/// names in its modelDescription. The error names the key `law.<law>.<key>` and lists the
+/// keys the FMU takes.
+pub fn check_law_constant<'a>(
+    law: &str,
+    key: &str,
+    fmu_variables: impl IntoIterator<Item = &'a str>,
+) -> Result<()> {
     let var = law_variable(law, key);
-    let Some(spec) = crate::settlement::find_parameter(&var) else {
-        let prefix = format!("settlement.{law}.");
-        let known: Vec<&str> = crate::settlement::law_parameters()
-            .iter()
-            .filter_map(|s| s.name.strip_prefix(prefix.as_str()))
-            .collect();
-        return Err(Error::input(
-            path,
-            format!("unknown constant; [law.{law}] takes: {}", known.join(", ")),
-        ));
-    };
-    let lo_ok = if spec.min_exclusive {
-        value > spec.min
-    } else {
-        value >= spec.min
-    };
-    let hi_ok = if spec.max_exclusive {
-        value < spec.max
-    } else {
-        value <= spec.max
-    };
-    if !(value.is_finite() && lo_ok && hi_ok) {
-        return Err(Error::invalid(
-            path,
-            value,
-            format!(
-                "a number in {}{}, {}{} [{}]",
-                if spec.min_exclusive { "(" } else { "[" },
-                spec.min,
-                spec.max,
-                if spec.max_exclusive { ")" } else { "]" },
-                spec.unit
-            ),
-        ));
+    let prefix = format!("settlement.{law}.");
+    let mut known = Vec::new();
+    for name in fmu_variables {
+        if name == var {
+            return Ok(());
+        }
+        if let Some(k) = name.strip_prefix(prefix.as_str()) {
+            known.push(k);
+        }
     }
-    if spec.integer && value.fract() != 0.0 {
-        return Err(Error::invalid(path, value, "a whole number (a code)"));
-    }
-    Ok(())
+    Err(Error::input(
+        format!("law.{law}.{key}"),
+        format!("unknown constant; [law.{law}] takes: {}", known.join(", ")),
+    ))
 }
 
 #[cfg(test)]
@@ -789,8 +766,6 @@ mod tests {
 
     #[test]
     fn unknown_and_bad_keys_are_named() {
-        let e = err(&GOOD.replace("sigmaT0 = 1.4e5", "sigmaT0 = 1.4e5\nsigmaX = 1"));
-        assert!(e.contains("law.semi.sigmaX"), "{e}");
         let e = err(&GOOD.replace("sigmaU = 1.12e6", "sigmaU = -3"));
         assert!(e.contains("law.semi.sigmaU"), "{e}");
         let e = err(&GOOD.replace("rtol = 1e-3", "rtol = \"tight\""));

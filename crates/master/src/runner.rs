@@ -7,12 +7,12 @@ use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use crate::master::config::Config;
-use crate::master::output::{
+use crate::config::Config;
+use crate::output::{
     Checkpoint, FmuMeta, HistoryRow, OutDir, SleeperRow, Summary, CHECKPOINT_VERSION,
 };
-use crate::master::schedule::Schedule;
-use crate::master::stepper::{Snapshot, Stepper};
+use crate::schedule::Schedule;
+use crate::stepper::{Snapshot, Stepper};
 use crate::{Error, Result};
 
 /// How a run is carried out (not what is simulated: that is the [`Config`]).

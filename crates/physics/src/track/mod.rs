@@ -136,8 +136,8 @@ pub struct Track {
     pub feedback: FeedbackMode,
 }
 
-const CASE1_CSV: &str = include_str!("../../data/tracks/case1.csv");
-const CASE2_CSV: &str = include_str!("../../data/tracks/case2.csv");
+const CASE1_CSV: &str = include_str!("../../../../data/tracks/case1.csv");
+const CASE2_CSV: &str = include_str!("../../../../data/tracks/case2.csv");
 
 impl Track {
     /// A track with default parameters, the given stiffness and the default synthetic

@@ -11,9 +11,9 @@ use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::{FmiImport, FmiStatus};
 
-use crate::master::config::{law_variable, Config};
-use crate::master::logger;
-use crate::master::stepper::{passage_pair_twice, Snapshot, Stepper};
+use crate::config::{check_law_constant, law_variable, Config};
+use crate::logger;
+use crate::stepper::{passage_pair_twice, Snapshot, Stepper};
 use crate::{Error, Result};
 
 /// Type of a scalar variable, as far as the master cares.
@@ -43,6 +43,9 @@ pub struct FmuInfo {
     pub generation_tool: Option<String>,
     pub n_sleepers: usize,
     pub vars: HashMap<String, Var>,
+    /// The names of the variables under `settlement.`, in modelDescription order (the law
+    /// constants a configuration's `[law.<law>]` tables may set).
+    pub law_constants: Vec<String>,
     /// The extracted `resources/` directory.
     pub resources: PathBuf,
 }
@@ -134,8 +137,12 @@ impl FmuStepper {
             ));
         }
         let mut vars = HashMap::new();
+        let mut law_constants = Vec::new();
         for sv in md.get_model_variables() {
             let (ty, start) = var_type(&sv.elem);
+            if sv.name.starts_with("settlement.") {
+                law_constants.push(sv.name.clone());
+            }
             vars.insert(
                 sv.name.clone(),
                 Var {
@@ -163,6 +170,7 @@ impl FmuStepper {
             generation_tool: md.generation_tool.clone(),
             n_sleepers: n,
             vars,
+            law_constants,
             resources: import.resource_path(),
         };
         // Log categories: the standard's status categories only (errors, warnings,
@@ -322,6 +330,7 @@ impl FmuStepper {
         self.set_by_name("law.name", "settlement.law", f64::from(cfg.law.name.code()))?;
         for (law, table) in cfg.law.tables() {
             for (k, val) in table {
+                check_law_constant(law, k, self.info.law_constants.iter().map(String::as_str))?;
                 self.set_by_name(&format!("law.{law}.{k}"), &law_variable(law, k), *val)?;
             }
         }

@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::master::stepper::{stats, Snapshot, Stepper};
+use crate::stepper::{stats, Snapshot, Stepper};
 use crate::{Error, Result};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

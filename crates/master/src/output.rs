@@ -21,7 +21,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-use crate::master::schedule::Schedule;
+use crate::schedule::Schedule;
 use crate::{Error, Result};
 
 /// Write `bytes` to `path` atomically: a reader sees the old file or the new, never a part.
@@ -242,7 +242,7 @@ pub struct Summary {
     /// Why the run stopped early, when a settlement law failed (σ ≥ σu: trackbed failure).
     pub failure: Option<String>,
     pub fmu: FmuMeta,
-    pub config: crate::master::Config,
+    pub config: crate::Config,
 }
 
 /// What a restart needs.

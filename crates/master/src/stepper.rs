@@ -1,6 +1,6 @@
 //! What a ΔN schedule needs from the thing it drives: one passage with ΔN cycles, saved and
-//! restored states, and the sleepers' settlement. The FMU ([`crate::master::fmu::FmuStepper`])
-//! is one implementation; [`crate::master::mock::MockStepper`] (an analytic twin with a
+//! restored states, and the sleepers' settlement. The FMU ([`crate::fmu::FmuStepper`])
+//! is one implementation; [`crate::mock::MockStepper`] (an analytic twin with a
 //! closed-form solution) is the other, so schedules can be tested without an FMU.
 
 use crate::Result;

@@ -1,28 +1,26 @@
-//! The FMI 2.0 Co-Simulation layer: a thin shell around the FMI-free [`crate::model`], in
-//! the split of the Modelica Reference-FMUs (`model.c` vs `fmi2Functions.c`).
+//! The FMU, independent of the FMI version (tracksettle-fmu): what the FMI 2.0 export
+//! (tracksettle-fmi2) and the coming FMI 3.0 export share.
 //!
 //! * [`vars`]: the one variable table (names, value references, types, causality,
-//!   variability, units, start values, ranges) and the value-reference dispatch;
+//!   variability, units, start values, ranges), typed get/set and the GUID; [`laws`]: the
+//!   settlement laws' constants as variables;
 //! * [`xml`]: `modelDescription.xml` and `documentation/index.html`, generated from it;
-//! * [`machine`]: the FMI 2.0 state machine as a table of allowed-state masks per function;
-//! * [`api`]: every `fmi2*` entry point of the CS interface (`extern "C"`, panics caught);
-//! * [`instance`]: one instance's data (no global mutable state), logging through the
-//!   master's callback;
-//! * [`snapshot`]: FMU states and their versioned, checksummed byte serialization;
-//! * [`package`]: resources, configuration and the `.fmu` zip.
+//! * [`resources`]: the FMU's `resources/` directory (`model.json`), found from a resource
+//!   location or from the library's own path;
+//! * [`package`]: resources, configuration and the `.fmu` zip (the packager).
 //!
-//! See `docs/fmu.md` for the behaviour a master can rely on.
+//! Depends on the physics (tracksettle-physics) and on no FMI binding.
 
-pub mod api;
-pub mod ffi;
-pub mod instance;
 pub mod laws;
-pub mod machine;
 pub mod package;
 pub mod resources;
-pub mod snapshot;
 pub mod vars;
 pub mod xml;
+
+// The physics and the error type under the crate paths the modules use (`crate::model`, …).
+use tracksettle_error as error;
+use tracksettle_error::Result;
+use tracksettle_physics::{dynamics, model, settlement, track, vehicle};
 
 /// `modelIdentifier` (and the name of the shared library inside the FMU).
 pub const MODEL_IDENTIFIER: &str = "TrackSettlement";

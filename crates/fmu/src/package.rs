@@ -123,8 +123,8 @@ impl FmuConfig {
 
 /// The packaged case tracks, byte for byte as in data/tracks/ (the master recognises an FMU's
 /// track by these bytes under resources/track/).
-const CASE1_CSV: &[u8] = include_bytes!("../../data/tracks/case1.csv");
-const CASE2_CSV: &[u8] = include_bytes!("../../data/tracks/case2.csv");
+const CASE1_CSV: &[u8] = include_bytes!("../../../data/tracks/case1.csv");
+const CASE2_CSV: &[u8] = include_bytes!("../../../data/tracks/case2.csv");
 
 /// The track, a one-line description, and the track file (name, bytes) to ship.
 fn load_track(spec: &str) -> Result<(Track, String, (String, Vec<u8>))> {
@@ -188,6 +188,35 @@ pub struct PackageFiles<'a> {
     pub binary: &'a Path,
     /// Extra files under resources/ (relative path, bytes).
     pub extra_resources: Vec<(String, Vec<u8>)>,
+}
+
+/// Write the `.fmu` for `config` to `out` with the project's reference resources: the track
+/// file it was built from (name, bytes: [`config_for`]'s) and the vehicle presets.
+pub fn package_fmu(
+    out: &Path,
+    config: &FmuConfig,
+    track_file: (String, Vec<u8>),
+    binary: &Path,
+) -> Result<()> {
+    let (track_name, track_bytes) = track_file;
+    let mut extra = Vec::new();
+    extra.push((format!("track/{track_name}"), track_bytes));
+    for (name, preset) in [
+        ("class91", VehiclePreset::Class91),
+        ("freight", VehiclePreset::Freight),
+    ] {
+        let json = serde_json::to_string_pretty(&VehicleParams::preset(preset))
+            .map_err(|e| Error::input(name, e.to_string()))?;
+        extra.push((format!("vehicles/{name}.json"), json.into_bytes()));
+    }
+    write_fmu(
+        out,
+        config,
+        &PackageFiles {
+            binary,
+            extra_resources: extra,
+        },
+    )
 }
 
 /// Write the `.fmu` (a zip) to `out`.

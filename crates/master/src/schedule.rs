@@ -28,8 +28,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::master::config::{AdaptiveConfig, ScheduleConfig};
-use crate::master::stepper::Stepper;
+use crate::config::{AdaptiveConfig, ScheduleConfig};
+use crate::stepper::Stepper;
 use crate::Result;
 
 const SAFETY: f64 = 0.9;
@@ -222,7 +222,7 @@ impl Adaptive {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::master::mock::MockStepper;
+    use crate::mock::MockStepper;
 
     fn run(schedule: &mut Schedule, s: &mut MockStepper, total: f64) -> (u64, Vec<f64>) {
         let mut n = 0.0;

@@ -7,21 +7,34 @@
 //! `sleeper[i].stiffness` parameters (what the contract exposes of the packaged track;
 //! the project's packager derives the irregularity from the track deterministically). If
 //! they differ, it builds an FMU for that track with the
-//! project's packager (`tracksettle package --track FILE -o PATH`) into the output
+//! project's packager (a [`Packager`] the caller passes: the CLI's packs the FMU crate's
+//! library, as `tracksettle package --track FILE -o PATH` does) into the output
 //! directory and runs that one, saying so; with no packager at hand it refuses, naming both
 //! files. Setting `sleeper[i].stiffness` one by one instead would silently keep the old
-//! FMU's irregularity and length, so it is not done.
+//! FMU's irregularity and length, so it is not done. The master reads no track file itself:
+//! the packager does (it knows the project's file format; the master knows only the contract).
 
 use std::io::Read as _;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use crate::master::config::Config;
-use crate::master::fmu::FmuStepper;
-use crate::master::output::{FmuMeta, Summary};
-use crate::master::plots;
-use crate::master::runner::{run_loop, RunOptions};
+use crate::config::Config;
+use crate::fmu::FmuStepper;
+use crate::output::{FmuMeta, Summary};
+use crate::plots;
+use crate::runner::{run_loop, RunOptions};
 use crate::{Error, Result};
+
+/// The project's packager as the master needs it: read a track file, build an FMU for it.
+/// The CLI implements it with the FMU crate (tracksettle-fmu), so the master depends on no
+/// physics and spawns no process.
+pub trait Packager: Send + Sync + std::fmt::Debug {
+    /// The measured sleepers' trackbed stiffness of a track file [N/m], with a one-line
+    /// error naming the file.
+    fn track_stiffness(&self, track: &Path) -> Result<Vec<f64>>;
+    /// Build an FMU carrying `track` at `out` (written atomically).
+    fn package(&self, track: &Path, out: &Path) -> Result<()>;
+}
 
 /// The `sleeper[i].stiffness` start values of an FMU's modelDescription (the contract's
 /// view of the track it carries) [N/m].
@@ -56,10 +69,9 @@ pub fn fmu_stiffness(fmu: &Path) -> Result<Vec<f64>> {
     Ok(k)
 }
 
-/// Whether the FMU carries this track: the same number of sleepers and the same trackbed
-/// stiffness under each (to 1e-9 relative) as the track file (`sleeper,stiffness` CSV).
-pub fn fmu_has_track(fmu: &Path, track: &Path) -> Result<bool> {
-    let want = read_track_stiffness(track)?;
+/// Whether the FMU carries a track of this trackbed stiffness: the same number of sleepers
+/// and the same stiffness under each (to 1e-9 relative).
+pub fn fmu_has_track(fmu: &Path, want: &[f64]) -> Result<bool> {
     let have = fmu_stiffness(fmu)?;
     Ok(want.len() == have.len()
         && want
@@ -68,52 +80,32 @@ pub fn fmu_has_track(fmu: &Path, track: &Path) -> Result<bool> {
             .all(|(a, b)| (a - b).abs() <= 1e-9 * a.abs().max(b.abs())))
 }
 
-/// The measured sleepers' stiffness of a track file, with a one-line error naming the file.
-fn read_track_stiffness(track: &Path) -> Result<Vec<f64>> {
-    let text = std::fs::read_to_string(track)
-        .map_err(|e| Error::input(track.display(), format!("cannot read the track file: {e}")))?;
-    crate::track::parse_stiffness_csv(&text, &track.display().to_string())
-}
-
-/// Build an FMU for `track` at `out` with the packager executable (`tracksettle`).
-pub fn build_fmu(packager: &Path, track: &Path, out: &Path) -> Result<()> {
-    if let Some(d) = out.parent() {
-        std::fs::create_dir_all(d)?;
-    }
-    let res = std::process::Command::new(packager)
-        .arg("package")
-        .arg("--track")
-        .arg(track)
-        .arg("-o")
-        .arg(out)
-        .output()
-        .map_err(|e| Error::input(packager.display(), format!("cannot run the packager: {e}")))?;
-    if !res.status.success() || !out.exists() {
-        return Err(Error::Fmu(format!(
-            "`{} package --track {} -o {}` failed: {}",
-            packager.display(),
-            track.display(),
-            out.display(),
-            String::from_utf8_lossy(&res.stderr).trim()
-        )));
-    }
-    Ok(())
-}
-
 /// The FMU to run `cfg` with: `fmu` itself if it carries the configuration's track (or
 /// the configuration names none), else one built for the track under `cache`.
 pub fn resolve_fmu(
     cfg: &Config,
     fmu: &Path,
-    packager: Option<&Path>,
+    packager: Option<&dyn Packager>,
     cache: &Path,
 ) -> Result<PathBuf> {
     let Some(track) = &cfg.track else {
         return Ok(fmu.to_path_buf());
     };
+    let no_packager = || {
+        Error::input(
+            fmu.display(),
+            format!(
+                "does not carry the configuration's track {} and no packager is available: build one with `tracksettle package --track {} -o PATH` and pass --fmu PATH",
+                track.display(),
+                track.display()
+            ),
+        )
+    };
+    // Without a packager the track file cannot be read: the FMU cannot be shown to carry it.
+    let packager = packager.ok_or_else(no_packager)?;
     // A missing or malformed track file is the user's error, whatever FMU exists.
-    read_track_stiffness(track)?;
-    if fmu.exists() && fmu_has_track(fmu, track)? {
+    let want = packager.track_stiffness(track)?;
+    if fmu.exists() && fmu_has_track(fmu, &want)? {
         return Ok(fmu.to_path_buf());
     }
     let stem = track
@@ -121,26 +113,19 @@ pub fn resolve_fmu(
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "track".into());
     let built = cache.join(format!("TrackSettlement-{stem}.fmu"));
-    if built.exists() && fmu_has_track(&built, track)? {
+    if built.exists() && fmu_has_track(&built, &want)? {
         return Ok(built);
     }
-    let Some(packager) = packager else {
-        return Err(Error::input(
-            fmu.display(),
-            format!(
-                "does not carry the configuration's track {} and no packager is available: build one with `tracksettle package --track {} -o PATH` and pass --fmu PATH",
-                track.display(),
-                track.display()
-            ),
-        ));
-    };
     eprintln!(
         "tracksettle: {} does not carry {}; building {}",
         fmu.display(),
         track.display(),
         built.display()
     );
-    build_fmu(packager, track, &built)?;
+    if let Some(d) = built.parent() {
+        std::fs::create_dir_all(d)?;
+    }
+    packager.package(track, &built)?;
     Ok(built)
 }
 
@@ -158,10 +143,7 @@ pub fn open_fmu(cfg: &Config, fmu: &Path) -> Result<(FmuStepper, FmuMeta)> {
     let name = format!("{}#{k}", cfg.label());
     let mut st = FmuStepper::instantiate(fmu, &name)?;
     st.initialise(cfg)?;
-    if matches!(
-        cfg.schedule,
-        crate::master::config::ScheduleConfig::Adaptive(_)
-    ) {
+    if matches!(cfg.schedule, crate::config::ScheduleConfig::Adaptive(_)) {
         st.check_split()?;
     }
     let meta = FmuMeta {
@@ -186,7 +168,7 @@ pub fn run(cfg: &Config, fmu: &Path, opts: &RunOptions) -> Result<Summary> {
 
 /// Draw a finished run's figures from its files.
 pub fn figures(dir: &Path, label: &str) -> Result<()> {
-    let h = crate::master::output::read_history(&dir.join("history.csv"))?;
-    let s = crate::master::output::read_sleepers(&dir.join("sleepers.csv"))?;
+    let h = crate::output::read_history(&dir.join("history.csv"))?;
+    let s = crate::output::read_sleepers(&dir.join("sleepers.csv"))?;
     plots::run_figures(dir, label, &h, &s)
 }

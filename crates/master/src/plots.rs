@@ -12,8 +12,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use crate::master::output::{HistoryRow, SleeperRow};
-use crate::plot::PALETTE;
+use crate::output::{HistoryRow, SleeperRow};
 use crate::{Error, Result};
 
 /// One named series of (x, y) points.
@@ -22,7 +21,21 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
 }
 
-/// Colour of the `i`-th series: [`crate::plot::PALETTE`] in order.
+/// A qualitative palette (Tableau 10), series take colours in order unless set.
+pub const PALETTE: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
+/// Colour of the `i`-th series: [`PALETTE`] in order.
 fn palette(i: usize) -> RGBColor {
     PALETTE[i % PALETTE.len()]
 }

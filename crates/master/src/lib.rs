@@ -1,4 +1,4 @@
-//! The co-simulation master: imports any FMU that meets `../shared/CONTRACT.md` through the
+//! The co-simulation master (tracksettle-master): imports any FMU that meets `../shared/CONTRACT.md` through the
 //! `fmi` crate (rust-fmi) and runs the long-term ΔN loop over it.
 //!
 //! * [`config`]: the TOML run configuration, strict keys, ranges named by key.
@@ -26,3 +26,7 @@ pub mod plots;
 pub mod runner;
 pub mod session;
 pub mod study;
+
+pub use error::{Error, Result};
+/// The project's one error type (crates/error): no physics comes with it.
+pub use tracksettle_error as error;

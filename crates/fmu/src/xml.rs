@@ -274,7 +274,7 @@ pub fn documentation(table: &VarTable, description: &str) -> String {
         .replace("{{VARIABLES}}", &rows)
 }
 
-const TEMPLATE: &str = include_str!("../../fmu/documentation/index.html.in");
+const TEMPLATE: &str = include_str!("../../../fmu/documentation/index.html.in");
 
 #[cfg(test)]
 mod tests {

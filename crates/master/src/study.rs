@@ -14,11 +14,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-use crate::master::config::{Config, LawName, VehiclePreset};
-use crate::master::output::{read_history, read_sleepers, HistoryRow, OutDir, Summary};
-use crate::master::plots;
-use crate::master::runner::RunOptions;
-use crate::master::session;
+use crate::config::{Config, LawName, VehiclePreset};
+use crate::output::{read_history, read_sleepers, HistoryRow, OutDir, Summary};
+use crate::plots;
+use crate::runner::RunOptions;
+use crate::session;
 use crate::{Error, Result};
 
 #[derive(Debug, Clone)]
@@ -31,8 +31,8 @@ pub struct StudyOptions {
     pub threads: usize,
     /// Override the configurations' total cycles.
     pub cycles: Option<f64>,
-    /// `tracksettle` executable for building FMUs for other tracks.
-    pub packager: Option<PathBuf>,
+    /// The packager that reads track files and builds FMUs for other tracks.
+    pub packager: Option<std::sync::Arc<dyn session::Packager>>,
     pub quiet: bool,
     /// Do not run: rebuild the figures and the comparison from the runs' files in `out`.
     pub report_only: bool,
@@ -186,7 +186,7 @@ pub fn run_study(o: &StudyOptions) -> Result<StudyReport> {
     let wall = started.elapsed().as_secs_f64();
     figures(&o.out, &o.case, &runs)?;
     let table = comparison(&o.case, &runs, &failures, wall, o.threads);
-    crate::master::output::atomic_write(&o.out.join("comparison.md"), table.as_bytes())?;
+    crate::output::atomic_write(&o.out.join("comparison.md"), table.as_bytes())?;
     if !failures.is_empty() && runs.is_empty() {
         return Err(Error::Fmu(format!(
             "every run failed: {}",
@@ -229,7 +229,7 @@ fn report(o: &StudyOptions, cfgs: &[(PathBuf, Config)]) -> Result<StudyReport> {
         ),
         1,
     );
-    crate::master::output::atomic_write(&o.out.join("comparison.md"), table.as_bytes())?;
+    crate::output::atomic_write(&o.out.join("comparison.md"), table.as_bytes())?;
     Ok(StudyReport { runs, table })
 }
 
@@ -463,7 +463,7 @@ pub fn comparison(
                     .filter(|x| x.n == n)
                     .map(|x| x.settlement)
                     .collect();
-                sds.push((n, crate::master::stepper::stats(&v).2));
+                sds.push((n, crate::stepper::stats(&v).2));
             }
             // Growing: never falling, and at least 10 % more at the end than at the first save.
             let growing = sds.len() >= 2

@@ -1188,7 +1188,7 @@ pub fn parse_assignment(table: &VarTable, text: &str) -> Result<(Variable, Value
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::package::config_for;
+    use crate::package::config_for;
 
     /// A valid value different from `start` within `range`.
     fn other(range: Range, start: f64) -> f64 {

@@ -1,0 +1,29 @@
+//! The FMI 2.0 Co-Simulation layer (tracksettle-fmi2, the FMU's shared library): a thin
+//! shell around the FMI-free model (`tracksettle_physics::model`), in the split of the
+//! Modelica Reference-FMUs (`model.c` vs `fmi2Functions.c`).
+//!
+//! * [`vars`], [`xml`], [`package`], [`resources`]: the version-neutral FMU
+//!   (tracksettle-fmu), re-exported here;
+//! * [`machine`]: the FMI 2.0 state machine as a table of allowed-state masks per function;
+//! * [`api`]: every `fmi2*` entry point of the CS interface (`extern "C"`, panics caught);
+//! * [`instance`]: one instance's data (no global mutable state), logging through the
+//!   master's callback;
+//! * [`snapshot`]: FMU states and their versioned, checksummed byte serialization.
+//!
+//! The library exports the `fmi2*` functions and nothing else (build.rs: a linker version
+//! script; `tests/fmi_exports.rs` reads the built library's dynamic symbols).
+//!
+//! See `docs/fmu.md` for the behaviour a master can rely on.
+
+pub mod api;
+pub mod ffi;
+pub mod instance;
+pub mod machine;
+pub mod snapshot;
+
+pub use tracksettle_fmu::{laws, package, resources, vars, xml, LOG_CATEGORIES, MODEL_IDENTIFIER};
+
+// The physics and the error type under the crate paths the modules use (`crate::model`, …).
+use tracksettle_error as error;
+use tracksettle_error::Result;
+use tracksettle_physics::model;
