@@ -10,8 +10,10 @@
 //!   master's callback;
 //! * [`snapshot`]: FMU states and their versioned, checksummed byte serialization.
 //!
-//! The library exports the `fmi2*` functions and nothing else (build.rs: a linker version
-//! script; `tests/fmi_exports.rs` reads the built library's dynamic symbols).
+//! The library exports the `fmi2*` functions and nothing else: rustc exports the
+//! `#[no_mangle]` functions of the crate and of every dependency, so no dependency may have
+//! any (the importer's fmi-sys had `callback_log`); `tests/fmi_exports.rs` reads the built
+//! library's dynamic symbols and the dependency graph.
 //!
 //! See `docs/fmu.md` for the behaviour a master can rely on.
 
