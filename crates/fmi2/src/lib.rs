@@ -26,6 +26,6 @@ pub mod snapshot;
 pub use tracksettle_fmu::{laws, package, resources, vars, xml, LOG_CATEGORIES, MODEL_IDENTIFIER};
 
 // The physics and the error type under the crate paths the modules use (`crate::model`, …).
-use tracksettle_error as error;
-use tracksettle_error::Result;
+use tracksettle_common::error;
+use tracksettle_common::Result;
 use tracksettle_physics::model;

@@ -18,8 +18,8 @@ pub mod vars;
 pub mod xml;
 
 // The physics and the error type under the crate paths the modules use (`crate::model`, …).
-use tracksettle_error as error;
-use tracksettle_error::Result;
+use tracksettle_common::error;
+use tracksettle_common::Result;
 use tracksettle_physics::{dynamics, model, settlement, track, vehicle};
 
 /// `modelIdentifier` (and the name of the shared library inside the FMU).

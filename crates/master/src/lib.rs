@@ -28,5 +28,5 @@ pub mod session;
 pub mod study;
 
 pub use error::{Error, Result};
-/// The project's one error type (crates/error): no physics comes with it.
-pub use tracksettle_error as error;
+/// The project's one error type (crates/common): no physics comes with it.
+pub use tracksettle_common::error;

@@ -82,14 +82,5 @@ pub(crate) fn passage_pair_twice<S: Stepper + ?Sized>(
     Ok(2)
 }
 
-/// Mean, maximum and population standard deviation of `v` (zeros for an empty slice).
-pub fn stats(v: &[f64]) -> (f64, f64, f64) {
-    if v.is_empty() {
-        return (0.0, 0.0, 0.0);
-    }
-    let n = v.len() as f64;
-    let mean = v.iter().sum::<f64>() / n;
-    let max = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let var = v.iter().map(|x| (x - mean) * (x - mean)).sum::<f64>() / n;
-    (mean, max, var.sqrt())
-}
+/// Mean, maximum and population standard deviation (the model's own, crates/common).
+pub use tracksettle_common::stats;

@@ -26,8 +26,8 @@ pub mod track;
 pub mod vehicle;
 
 pub use error::{Error, Result};
-/// The project's one error type (crates/error), under the path the modules use.
-pub use tracksettle_error as error;
+/// The project's one error type (crates/common), under the path the modules use.
+pub use tracksettle_common::error;
 
 /// Standard gravity [m/s²] (CGPM 1901), used for static wheel loads: P = axleLoad·g/2.
 pub const GRAVITY: f64 = 9.80665;

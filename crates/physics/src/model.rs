@@ -662,18 +662,8 @@ impl Model {
 
 /// Mean, maximum and population standard deviation of `values` (zeros when empty).
 pub fn stats(values: &[f64]) -> SettlementStats {
-    if values.is_empty() {
-        return SettlementStats::default();
-    }
-    let n = values.len() as f64;
-    let mean = values.iter().sum::<f64>() / n;
-    let max = values.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    let var = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / n;
-    SettlementStats {
-        mean,
-        max,
-        std: var.sqrt(),
-    }
+    let (mean, max, std) = tracksettle_common::stats(values);
+    SettlementStats { mean, max, std }
 }
 
 #[cfg(test)]
