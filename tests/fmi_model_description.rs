@@ -120,7 +120,7 @@ fn documentation_lists_every_variable() {
 }
 
 /// Every field of the parameter structs is an FMU variable. When another module adds a field,
-/// this fails and names it: add it to the table in src/fmi2/vars.rs (and here).
+/// this fails and names it: add it to the table in crates/fmu/src/vars.rs (and here).
 #[test]
 fn every_parameter_field_is_covered() {
     use tracksettle::dynamics::SolverParams;
@@ -142,7 +142,7 @@ fn every_parameter_field_is_covered() {
         want.sort();
         assert_eq!(
             got, want,
-            "{what}: fields and FMU variables differ; extend src/fmi2/vars.rs"
+            "{what}: fields and FMU variables differ; extend crates/fmu/src/vars.rs"
         );
     };
     covered(
