@@ -2,6 +2,8 @@
 //! the physics: the one [`error`] type with its range checks, and the settlement statistics
 //! both the model (the FMU's `settlementMean/Max/Std`) and the master (its outputs) report.
 
+#![deny(unsafe_op_in_unsafe_fn)]
+
 pub mod error;
 
 pub use error::{Error, Result};

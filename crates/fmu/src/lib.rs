@@ -11,6 +11,8 @@
 //!
 //! Depends on the physics (tracksettle-physics) and on no FMI binding.
 
+#![deny(unsafe_op_in_unsafe_fn)]
+
 pub mod laws;
 pub mod package;
 pub mod resources;

@@ -80,6 +80,7 @@ pub fn percent_decode(s: &str) -> Option<String> {
 /// (`binaries/linux64/TrackSettlement.so` → `../../resources`), if it holds a configuration:
 /// the fallback when a master passes no resource location.
 pub fn own_resources_dir() -> Option<PathBuf> {
+    // SAFETY: Dl_info is plain C data (pointers and integers): all zeros is a valid value.
     let mut info: libc::Dl_info = unsafe { std::mem::zeroed() };
     let addr = own_resources_dir as *const std::ffi::c_void;
     // SAFETY: dladdr only reads the loader's tables and fills `info`.

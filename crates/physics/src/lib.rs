@@ -18,6 +18,8 @@
 //! SI units everywhere inside; laws whose published constants assume other units convert
 //! at their own edge and say so.
 
+#![deny(unsafe_op_in_unsafe_fn)]
+
 pub mod contact;
 pub mod dynamics;
 pub mod model;
