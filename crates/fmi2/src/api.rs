@@ -54,7 +54,9 @@ unsafe fn instance_ptr(c: fmi2Component) -> Option<*mut Instance> {
         return None;
     }
     let p = c as *mut Instance;
-    if (*p).magic != INSTANCE_MAGIC {
+    // SAFETY: non-null and aligned (checked above); the caller guarantees `c` is NULL or
+    // points to readable memory of an Instance's size (a component this FMU returned).
+    if unsafe { (*p).magic } != INSTANCE_MAGIC {
         return None;
     }
     Some(p)
@@ -72,6 +74,8 @@ fn guarded(
     func: Func,
     body: impl FnOnce(&mut Instance) -> Fmi2Status,
 ) -> Fmi2Status {
+    // SAFETY: `c` is NULL or a component this FMU returned (the master's duty, FMI 2.0.4
+    // §2.1.5); instance_ptr checks NULL, alignment and the magic.
     let Some(ptr) = (unsafe { instance_ptr(c) }) else {
         return Fmi2Status::Error;
     };
@@ -117,7 +121,8 @@ unsafe fn c_str(s: fmi2String) -> Option<String> {
     if s.is_null() {
         None
     } else {
-        Some(CStr::from_ptr(s).to_string_lossy().into_owned())
+        // SAFETY: non-null; the caller guarantees a NUL-terminated string (FMI 2.0.4 §2.1.2).
+        Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
     }
 }
 
@@ -182,7 +187,8 @@ unsafe fn arrays<'a, T>(
             format!("vr[] or value[] is NULL with nvr = {nvr}"),
         ));
     }
-    Ok(std::slice::from_raw_parts(vr, nvr))
+    // SAFETY: non-null (checked above); the caller guarantees `nvr` readable references.
+    Ok(unsafe { std::slice::from_raw_parts(vr, nvr) })
 }
 
 // ---------------------------------------------------------------------------------------
@@ -214,11 +220,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        let name = c_str(instanceName).unwrap_or_default();
+        // SAFETY: the master passes NULL or NUL-terminated strings, and NULL or a valid
+        // fmi2CallbackFunctions (FMI 2.0.4 §2.1.5); NULLs are checked here.
+        let name = unsafe { c_str(instanceName) }.unwrap_or_default();
         let callbacks = if functions.is_null() {
             None
         } else {
-            Some(*functions)
+            // SAFETY: non-null; see above.
+            Some(unsafe { *functions })
         };
         let log = Log::new(
             callbacks.and_then(|f| f.logger),
@@ -242,10 +251,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 if fmuType == FMI2_MODEL_EXCHANGE { "Model Exchange" } else { "unknown" }
             ));
         }
-        let Some(guid) = c_str(fmuGUID) else {
+        // SAFETY: as instanceName above.
+        let Some(guid) = (unsafe { c_str(fmuGUID) }) else {
             return fail("fmuGUID is NULL".into());
         };
-        let location = c_str(fmuResourceLocation).unwrap_or_default();
+        // SAFETY: as instanceName above.
+        let location = unsafe { c_str(fmuResourceLocation) }.unwrap_or_default();
         let dir = if location.is_empty() {
             // No location given: the resources/ of the FMU this library was loaded from.
             match own_resources_dir() {
@@ -295,8 +306,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // variable table cannot represent): say so through the logger, return NULL.
         let _ = catch_unwind(AssertUnwindSafe(|| {
             if !functions.is_null() {
-                let f = *functions;
-                let name = c_str(instanceName).unwrap_or_default();
+                // SAFETY: as in the body above (non-null checked).
+                let f = unsafe { *functions };
+                // SAFETY: as in the body above.
+                let name = unsafe { c_str(instanceName) }.unwrap_or_default();
                 Log::new(f.logger, f.component_environment, &name, false).error(&format!(
                     "fmi2Instantiate: internal error ({}); no instance was created",
                     panic_message(&*p)
@@ -309,13 +322,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let Some(ptr) = instance_ptr(c) else {
+    // SAFETY: `c` is NULL or a component of this FMU's (the master's duty).
+    let Some(ptr) = (unsafe { instance_ptr(c) }) else {
         return;
     };
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let mut inst = Box::from_raw(ptr);
+        // SAFETY: a live instance made by Box::into_raw in fmi2Instantiate, freed once: its
+        // magic is cleared below, so a second fmi2FreeInstance finds no instance.
+        let mut inst = unsafe { Box::from_raw(ptr) };
         for addr in inst.fmu_states.drain() {
-            drop(Box::from_raw(addr as *mut FmuStateData));
+            // SAFETY: every registered state was made by Box::into_raw (store_state) and
+            // is dropped only here or in fmi2FreeFMUstate, which unregisters it.
+            drop(unsafe { Box::from_raw(addr as *mut FmuStateData) });
         }
         inst.magic = 0;
         drop(inst);
@@ -340,7 +358,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 );
             }
             for k in 0..nCategories {
-                match c_str(*categories.add(k)) {
+                // SAFETY: non-null (checked above); the master passes nCategories strings.
+                match unsafe { c_str(*categories.add(k)) } {
                     Some(n) => names.push(n),
                     None => {
                         return fail(
@@ -441,9 +460,12 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Fmi2Status {
     });
     // A panic inside Reset leaves nothing to recover with: Fatal.
     if status == Fmi2Status::Error {
-        if let Some(ptr) = instance_ptr(c) {
-            if (*ptr).state == State::Error {
-                (*ptr).state = State::Fatal;
+        // SAFETY: `c` passed `guarded`'s check just now; the master calls from one thread.
+        if let Some(ptr) = unsafe { instance_ptr(c) } {
+            // SAFETY: as above: a live instance, no other reference to it is alive.
+            let inst = unsafe { &mut *ptr };
+            if inst.state == State::Error {
+                inst.state = State::Fatal;
                 return Fmi2Status::Fatal;
             }
         }
@@ -470,14 +492,16 @@ unsafe fn get_values<T>(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, func, vr, nvr, value as *const T) {
+        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
+        let vrs = match unsafe { arrays(inst, func, vr, nvr, value as *const T) } {
             Ok(a) => a,
             Err(s) => return s,
         };
         if let Err(s) = prepare_for_get(inst, func) {
             return s;
         }
-        let out = std::slice::from_raw_parts_mut(value, nvr);
+        // SAFETY: `value` is non-null (checked by `arrays`) and holds `nvr` writable values.
+        let out = unsafe { std::slice::from_raw_parts_mut(value, nvr) };
         for (k, &r) in vrs.iter().enumerate() {
             match lookup(&inst.table, &inst.log, func, r, ty) {
                 Ok(v) => out[k] = read(inst, v.id),
@@ -495,9 +519,12 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> Fmi2Status {
-    get_values(c, Func::GetReal, vr, nvr, value, "Real", |inst, id| {
-        vars::get_real(&inst.table, &inst.model, id)
-    })
+    // SAFETY: the master's arrays, passed on (see get_values).
+    unsafe {
+        get_values(c, Func::GetReal, vr, nvr, value, "Real", |inst, id| {
+            vars::get_real(&inst.table, &inst.model, id)
+        })
+    }
 }
 
 #[no_mangle]
@@ -507,15 +534,18 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> Fmi2Status {
-    get_values(
-        c,
-        Func::GetInteger,
-        vr,
-        nvr,
-        value,
-        "Integer",
-        |inst, id| vars::get_integer(&inst.table, &inst.model, id),
-    )
+    // SAFETY: the master's arrays, passed on (see get_values).
+    unsafe {
+        get_values(
+            c,
+            Func::GetInteger,
+            vr,
+            nvr,
+            value,
+            "Integer",
+            |inst, id| vars::get_integer(&inst.table, &inst.model, id),
+        )
+    }
 }
 
 #[no_mangle]
@@ -525,15 +555,18 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> Fmi2Status {
-    get_values(
-        c,
-        Func::GetBoolean,
-        vr,
-        nvr,
-        value,
-        "Boolean",
-        |inst, id| vars::get_boolean(&inst.model, id) as fmi2Boolean,
-    )
+    // SAFETY: the master's arrays, passed on (see get_values).
+    unsafe {
+        get_values(
+            c,
+            Func::GetBoolean,
+            vr,
+            nvr,
+            value,
+            "Boolean",
+            |inst, id| vars::get_boolean(&inst.model, id) as fmi2Boolean,
+        )
+    }
 }
 
 #[no_mangle]
@@ -548,7 +581,8 @@ pub unsafe extern "C" fn fmi2GetString(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value as *const fmi2String) {
+        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
+        let vrs = match unsafe { arrays(inst, F, vr, nvr, value as *const fmi2String) } {
             Ok(a) => a,
             Err(s) => return s,
         };
@@ -632,11 +666,13 @@ pub unsafe extern "C" fn fmi2SetReal(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
+        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
+        let vrs = match unsafe { arrays(inst, F, vr, nvr, value) } {
             Ok(a) => a,
             Err(s) => return s,
         };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
+        // SAFETY: `value` is non-null (checked by `arrays`) and holds `nvr` values.
+        let values: Vec<Value> = unsafe { std::slice::from_raw_parts(value, nvr) }
             .iter()
             .map(|x| Value::Real(*x))
             .collect();
@@ -656,11 +692,13 @@ pub unsafe extern "C" fn fmi2SetInteger(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
+        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
+        let vrs = match unsafe { arrays(inst, F, vr, nvr, value) } {
             Ok(a) => a,
             Err(s) => return s,
         };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
+        // SAFETY: `value` is non-null (checked by `arrays`) and holds `nvr` values.
+        let values: Vec<Value> = unsafe { std::slice::from_raw_parts(value, nvr) }
             .iter()
             .map(|x| Value::Integer(*x))
             .collect();
@@ -680,11 +718,13 @@ pub unsafe extern "C" fn fmi2SetBoolean(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
+        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
+        let vrs = match unsafe { arrays(inst, F, vr, nvr, value) } {
             Ok(a) => a,
             Err(s) => return s,
         };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
+        // SAFETY: `value` is non-null (checked by `arrays`) and holds `nvr` values.
+        let values: Vec<Value> = unsafe { std::slice::from_raw_parts(value, nvr) }
             .iter()
             .map(|x| Value::Boolean(*x != FMI2_FALSE))
             .collect();
@@ -704,7 +744,8 @@ pub unsafe extern "C" fn fmi2SetString(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
+        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
+        let vrs = match unsafe { arrays(inst, F, vr, nvr, value) } {
             Ok(a) => a,
             Err(s) => return s,
         };
@@ -738,13 +779,16 @@ unsafe fn store_state(
     slot: *mut fmi2FMUstate,
     data: FmuStateData,
 ) -> Fmi2Status {
-    let existing = *slot;
+    // SAFETY: the callers check `slot` is non-null; it points to the master's fmi2FMUstate.
+    let existing = unsafe { *slot };
     if existing.is_null() {
         let p = Box::into_raw(Box::new(data));
         inst.fmu_states.insert(p as usize);
-        *slot = p as fmi2FMUstate;
+        // SAFETY: as above.
+        unsafe { *slot = p as fmi2FMUstate };
     } else if inst.fmu_states.contains(&(existing as usize)) {
-        *(existing as *mut FmuStateData) = data;
+        // SAFETY: a registered state: a live FmuStateData of this instance's.
+        unsafe { *(existing as *mut FmuStateData) = data };
     } else {
         return fail(
             inst,
@@ -770,7 +814,9 @@ unsafe fn registered<'a>(
             "FMUstate is not a state of this instance (made by another instance, or already freed)",
         ));
     }
-    Ok(&*(state as *const FmuStateData))
+    // SAFETY: a registered state: a live FmuStateData, freed only by fmi2FreeFMUstate or
+    // fmi2FreeInstance, neither of which can run while the caller holds `inst`.
+    Ok(unsafe { &*(state as *const FmuStateData) })
 }
 
 #[no_mangle]
@@ -786,7 +832,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         let data = state_data(inst);
         inst.log
             .event(|| format!("fmi2GetFMUstate at t = {}", data.time));
-        store_state(inst, F, FMUstate, data)
+        // SAFETY: FMUstate is non-null (checked above), the master's pointer to a state.
+        unsafe { store_state(inst, F, FMUstate, data) }
     })
 }
 
@@ -794,7 +841,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status {
     const F: Func = Func::SetFMUstate;
     guarded(c, F, |inst| {
-        let data = match registered(inst, F, FMUstate) {
+        // SAFETY: `registered` checks that the state is non-null and this instance's.
+        let data = match unsafe { registered(inst, F, FMUstate) } {
             Ok(d) => d.clone(),
             Err(s) => return s,
         };
@@ -826,15 +874,19 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> Fmi2Status {
     const F: Func = Func::FreeFMUstate;
     guarded(c, F, |inst| {
-        if FMUstate.is_null() || (*FMUstate).is_null() {
+        // SAFETY: FMUstate is checked for NULL before it is read; the master's pointer.
+        if FMUstate.is_null() || unsafe { (*FMUstate).is_null() } {
             return Fmi2Status::OK;
         }
-        let p = *FMUstate;
+        // SAFETY: non-null (checked above).
+        let p = unsafe { *FMUstate };
         if !inst.fmu_states.remove(&(p as usize)) {
             return fail(inst, F, "FMUstate is not a state of this instance (made by another instance, or already freed)");
         }
-        drop(Box::from_raw(p as *mut FmuStateData));
-        *FMUstate = std::ptr::null_mut();
+        // SAFETY: it was registered (just unregistered, so freed once), made by Box::into_raw.
+        drop(unsafe { Box::from_raw(p as *mut FmuStateData) });
+        // SAFETY: non-null (checked above).
+        unsafe { *FMUstate = std::ptr::null_mut() };
         Fmi2Status::OK
     })
 }
@@ -850,13 +902,15 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         if size.is_null() {
             return fail(inst, F, "size is NULL");
         }
-        let data = match registered(inst, F, FMUstate) {
+        // SAFETY: `registered` checks that the state is non-null and this instance's.
+        let data = match unsafe { registered(inst, F, FMUstate) } {
             Ok(d) => d,
             Err(s) => return s,
         };
         match snapshot::serialize(data, &inst.guid) {
             Ok(bytes) => {
-                *size = bytes.len();
+                // SAFETY: non-null (checked above), the master's size_t.
+                unsafe { *size = bytes.len() };
                 Fmi2Status::OK
             }
             Err(e) => fail(inst, F, e),
@@ -876,7 +930,8 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         if serializedState.is_null() {
             return fail(inst, F, "serializedState is NULL");
         }
-        let data = match registered(inst, F, FMUstate) {
+        // SAFETY: `registered` checks that the state is non-null and this instance's.
+        let data = match unsafe { registered(inst, F, FMUstate) } {
             Ok(d) => d,
             Err(s) => return s,
         };
@@ -891,7 +946,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 format!("size = {size} is out of range: the state needs {} bytes (fmi2SerializedFMUstateSize)", bytes.len()),
             );
         }
-        std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, bytes.len());
+        // SAFETY: non-null (checked above) and, the master says, `size` ≥ bytes.len() bytes.
+        unsafe {
+            std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, bytes.len())
+        };
         Fmi2Status::OK
     })
 }
@@ -914,7 +972,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let bytes: &[u8] = if size == 0 {
             &[]
         } else {
-            std::slice::from_raw_parts(serializedState as *const u8, size)
+            // SAFETY: non-null (checked above); the master passes `size` readable bytes.
+            unsafe { std::slice::from_raw_parts(serializedState as *const u8, size) }
         };
         let data = match snapshot::deserialize(bytes, &inst.guid) {
             Ok(d) => d,
@@ -938,7 +997,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 "the state claims state machine state Fatal, which is never saved",
             );
         }
-        store_state(inst, F, FMUstate, data)
+        // SAFETY: FMUstate is non-null (checked above), the master's pointer to a state.
+        unsafe { store_state(inst, F, FMUstate, data) }
     })
 }
 
@@ -1135,7 +1195,8 @@ pub unsafe extern "C" fn fmi2GetStatus(
             return fail(inst, F, "value is NULL");
         }
         if s == FMI2_DO_STEP_STATUS {
-            *value = inst.last_step_status;
+            // SAFETY: non-null (checked above), the master's fmi2Status.
+            unsafe { *value = inst.last_step_status };
             return Fmi2Status::OK;
         }
         fail(inst, F, format!("{} is not available here (fmi2DoStep never returns fmi2Pending); fmi2GetStatus answers fmi2DoStepStatus", status_kind_name(s)))
@@ -1154,7 +1215,8 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
             return fail(inst, F, "value is NULL");
         }
         if s == FMI2_LAST_SUCCESSFUL_TIME {
-            *value = inst.last_successful_time;
+            // SAFETY: non-null (checked above), the master's fmi2Real.
+            unsafe { *value = inst.last_successful_time };
             return Fmi2Status::OK;
         }
         fail(
@@ -1199,7 +1261,8 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         if s == FMI2_TERMINATED {
             // The FMU never asks to end the simulation: after fmi2Discard a master may
             // restore an earlier state and continue.
-            *value = FMI2_FALSE;
+            // SAFETY: non-null (checked above), the master's fmi2Boolean.
+            unsafe { *value = FMI2_FALSE };
             return Fmi2Status::OK;
         }
         fail(
