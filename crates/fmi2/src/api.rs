@@ -54,9 +54,7 @@ unsafe fn instance_ptr(c: fmi2Component) -> Option<*mut Instance> {
         return None;
     }
     let p = c as *mut Instance;
-    // SAFETY: non-null and aligned (checked above); the caller guarantees `c` is NULL or
-    // points to readable memory of an Instance's size (a component this FMU returned).
-    if unsafe { (*p).magic } != INSTANCE_MAGIC {
+    if (*p).magic != INSTANCE_MAGIC {
         return None;
     }
     Some(p)
@@ -74,8 +72,6 @@ fn guarded(
     func: Func,
     body: impl FnOnce(&mut Instance) -> Fmi2Status,
 ) -> Fmi2Status {
-    // SAFETY: `c` is NULL or a component this FMU returned (the master's duty, FMI 2.0.4
-    // §2.1.5); instance_ptr checks NULL, alignment and the magic.
     let Some(ptr) = (unsafe { instance_ptr(c) }) else {
         return Fmi2Status::Error;
     };
@@ -121,8 +117,7 @@ unsafe fn c_str(s: fmi2String) -> Option<String> {
     if s.is_null() {
         None
     } else {
-        // SAFETY: non-null; the caller guarantees a NUL-terminated string (FMI 2.0.4 §2.1.2).
-        Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
+        Some(CStr::from_ptr(s).to_string_lossy().into_owned())
     }
 }
 
@@ -187,8 +182,7 @@ unsafe fn arrays<'a, T>(
             format!("vr[] or value[] is NULL with nvr = {nvr}"),
         ));
     }
-    // SAFETY: non-null (checked above); the caller guarantees `nvr` readable references.
-    Ok(unsafe { std::slice::from_raw_parts(vr, nvr) })
+    Ok(std::slice::from_raw_parts(vr, nvr))
 }
 
 // ---------------------------------------------------------------------------------------
@@ -220,14 +214,11 @@ pub unsafe extern "C" fn fmi2Instantiate(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: the master passes NULL or NUL-terminated strings, and NULL or a valid
-        // fmi2CallbackFunctions (FMI 2.0.4 §2.1.5); NULLs are checked here.
-        let name = unsafe { c_str(instanceName) }.unwrap_or_default();
+        let name = c_str(instanceName).unwrap_or_default();
         let callbacks = if functions.is_null() {
             None
         } else {
-            // SAFETY: non-null; see above.
-            Some(unsafe { *functions })
+            Some(*functions)
         };
         let log = Log::new(
             callbacks.and_then(|f| f.logger),
@@ -251,12 +242,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 if fmuType == FMI2_MODEL_EXCHANGE { "Model Exchange" } else { "unknown" }
             ));
         }
-        // SAFETY: as instanceName above.
-        let Some(guid) = (unsafe { c_str(fmuGUID) }) else {
+        let Some(guid) = c_str(fmuGUID) else {
             return fail("fmuGUID is NULL".into());
         };
-        // SAFETY: as instanceName above.
-        let location = unsafe { c_str(fmuResourceLocation) }.unwrap_or_default();
+        let location = c_str(fmuResourceLocation).unwrap_or_default();
         let dir = if location.is_empty() {
             // No location given: the resources/ of the FMU this library was loaded from.
             match own_resources_dir() {
@@ -306,10 +295,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // variable table cannot represent): say so through the logger, return NULL.
         let _ = catch_unwind(AssertUnwindSafe(|| {
             if !functions.is_null() {
-                // SAFETY: as in the body above (non-null checked).
-                let f = unsafe { *functions };
-                // SAFETY: as in the body above.
-                let name = unsafe { c_str(instanceName) }.unwrap_or_default();
+                let f = *functions;
+                let name = c_str(instanceName).unwrap_or_default();
                 Log::new(f.logger, f.component_environment, &name, false).error(&format!(
                     "fmi2Instantiate: internal error ({}); no instance was created",
                     panic_message(&*p)
@@ -322,18 +309,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    // SAFETY: `c` is NULL or a component of this FMU's (the master's duty).
-    let Some(ptr) = (unsafe { instance_ptr(c) }) else {
+    let Some(ptr) = instance_ptr(c) else {
         return;
     };
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: a live instance made by Box::into_raw in fmi2Instantiate, freed once: its
-        // magic is cleared below, so a second fmi2FreeInstance finds no instance.
-        let mut inst = unsafe { Box::from_raw(ptr) };
+        let mut inst = Box::from_raw(ptr);
         for addr in inst.fmu_states.drain() {
-            // SAFETY: every registered state was made by Box::into_raw (store_state) and
-            // is dropped only here or in fmi2FreeFMUstate, which unregisters it.
-            drop(unsafe { Box::from_raw(addr as *mut FmuStateData) });
+            drop(Box::from_raw(addr as *mut FmuStateData));
         }
         inst.magic = 0;
         drop(inst);
@@ -358,8 +340,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 );
             }
             for k in 0..nCategories {
-                // SAFETY: non-null (checked above); the master passes nCategories strings.
-                match unsafe { c_str(*categories.add(k)) } {
+                match c_str(*categories.add(k)) {
                     Some(n) => names.push(n),
                     None => {
                         return fail(
@@ -460,12 +441,9 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Fmi2Status {
     });
     // A panic inside Reset leaves nothing to recover with: Fatal.
     if status == Fmi2Status::Error {
-        // SAFETY: `c` passed `guarded`'s check just now; the master calls from one thread.
-        if let Some(ptr) = unsafe { instance_ptr(c) } {
-            // SAFETY: as above: a live instance, no other reference to it is alive.
-            let inst = unsafe { &mut *ptr };
-            if inst.state == State::Error {
-                inst.state = State::Fatal;
+        if let Some(ptr) = instance_ptr(c) {
+            if (*ptr).state == State::Error {
+                (*ptr).state = State::Fatal;
                 return Fmi2Status::Fatal;
             }
         }
@@ -492,16 +470,14 @@ unsafe fn get_values<T>(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
-        let vrs = match unsafe { arrays(inst, func, vr, nvr, value as *const T) } {
+        let vrs = match arrays(inst, func, vr, nvr, value as *const T) {
             Ok(a) => a,
             Err(s) => return s,
         };
         if let Err(s) = prepare_for_get(inst, func) {
             return s;
         }
-        // SAFETY: `value` is non-null (checked by `arrays`) and holds `nvr` writable values.
-        let out = unsafe { std::slice::from_raw_parts_mut(value, nvr) };
+        let out = std::slice::from_raw_parts_mut(value, nvr);
         for (k, &r) in vrs.iter().enumerate() {
             match lookup(&inst.table, &inst.log, func, r, ty) {
                 Ok(v) => out[k] = read(inst, v.id),
@@ -519,12 +495,9 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> Fmi2Status {
-    // SAFETY: the master's arrays, passed on (see get_values).
-    unsafe {
-        get_values(c, Func::GetReal, vr, nvr, value, "Real", |inst, id| {
-            vars::get_real(&inst.table, &inst.model, id)
-        })
-    }
+    get_values(c, Func::GetReal, vr, nvr, value, "Real", |inst, id| {
+        vars::get_real(&inst.table, &inst.model, id)
+    })
 }
 
 #[no_mangle]
@@ -534,18 +507,15 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> Fmi2Status {
-    // SAFETY: the master's arrays, passed on (see get_values).
-    unsafe {
-        get_values(
-            c,
-            Func::GetInteger,
-            vr,
-            nvr,
-            value,
-            "Integer",
-            |inst, id| vars::get_integer(&inst.table, &inst.model, id),
-        )
-    }
+    get_values(
+        c,
+        Func::GetInteger,
+        vr,
+        nvr,
+        value,
+        "Integer",
+        |inst, id| vars::get_integer(&inst.table, &inst.model, id),
+    )
 }
 
 #[no_mangle]
@@ -555,18 +525,15 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> Fmi2Status {
-    // SAFETY: the master's arrays, passed on (see get_values).
-    unsafe {
-        get_values(
-            c,
-            Func::GetBoolean,
-            vr,
-            nvr,
-            value,
-            "Boolean",
-            |inst, id| vars::get_boolean(&inst.model, id) as fmi2Boolean,
-        )
-    }
+    get_values(
+        c,
+        Func::GetBoolean,
+        vr,
+        nvr,
+        value,
+        "Boolean",
+        |inst, id| vars::get_boolean(&inst.model, id) as fmi2Boolean,
+    )
 }
 
 #[no_mangle]
@@ -581,8 +548,7 @@ pub unsafe extern "C" fn fmi2GetString(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
-        let vrs = match unsafe { arrays(inst, F, vr, nvr, value as *const fmi2String) } {
+        let vrs = match arrays(inst, F, vr, nvr, value as *const fmi2String) {
             Ok(a) => a,
             Err(s) => return s,
         };
@@ -666,13 +632,11 @@ pub unsafe extern "C" fn fmi2SetReal(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
-        let vrs = match unsafe { arrays(inst, F, vr, nvr, value) } {
+        let vrs = match arrays(inst, F, vr, nvr, value) {
             Ok(a) => a,
             Err(s) => return s,
         };
-        // SAFETY: `value` is non-null (checked by `arrays`) and holds `nvr` values.
-        let values: Vec<Value> = unsafe { std::slice::from_raw_parts(value, nvr) }
+        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
             .iter()
             .map(|x| Value::Real(*x))
             .collect();
@@ -692,13 +656,11 @@ pub unsafe extern "C" fn fmi2SetInteger(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
-        let vrs = match unsafe { arrays(inst, F, vr, nvr, value) } {
+        let vrs = match arrays(inst, F, vr, nvr, value) {
             Ok(a) => a,
             Err(s) => return s,
         };
-        // SAFETY: `value` is non-null (checked by `arrays`) and holds `nvr` values.
-        let values: Vec<Value> = unsafe { std::slice::from_raw_parts(value, nvr) }
+        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
             .iter()
             .map(|x| Value::Integer(*x))
             .collect();
@@ -718,13 +680,11 @@ pub unsafe extern "C" fn fmi2SetBoolean(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
-        let vrs = match unsafe { arrays(inst, F, vr, nvr, value) } {
+        let vrs = match arrays(inst, F, vr, nvr, value) {
             Ok(a) => a,
             Err(s) => return s,
         };
-        // SAFETY: `value` is non-null (checked by `arrays`) and holds `nvr` values.
-        let values: Vec<Value> = unsafe { std::slice::from_raw_parts(value, nvr) }
+        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
             .iter()
             .map(|x| Value::Boolean(*x != FMI2_FALSE))
             .collect();
@@ -744,8 +704,7 @@ pub unsafe extern "C" fn fmi2SetString(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        // SAFETY: the master passes `nvr` value references and `nvr` values (FMI 2.0.4 §2.1.7).
-        let vrs = match unsafe { arrays(inst, F, vr, nvr, value) } {
+        let vrs = match arrays(inst, F, vr, nvr, value) {
             Ok(a) => a,
             Err(s) => return s,
         };
@@ -779,16 +738,13 @@ unsafe fn store_state(
     slot: *mut fmi2FMUstate,
     data: FmuStateData,
 ) -> Fmi2Status {
-    // SAFETY: the callers check `slot` is non-null; it points to the master's fmi2FMUstate.
-    let existing = unsafe { *slot };
+    let existing = *slot;
     if existing.is_null() {
         let p = Box::into_raw(Box::new(data));
         inst.fmu_states.insert(p as usize);
-        // SAFETY: as above.
-        unsafe { *slot = p as fmi2FMUstate };
+        *slot = p as fmi2FMUstate;
     } else if inst.fmu_states.contains(&(existing as usize)) {
-        // SAFETY: a registered state: a live FmuStateData of this instance's.
-        unsafe { *(existing as *mut FmuStateData) = data };
+        *(existing as *mut FmuStateData) = data;
     } else {
         return fail(
             inst,
@@ -814,9 +770,7 @@ unsafe fn registered<'a>(
             "FMUstate is not a state of this instance (made by another instance, or already freed)",
         ));
     }
-    // SAFETY: a registered state: a live FmuStateData, freed only by fmi2FreeFMUstate or
-    // fmi2FreeInstance, neither of which can run while the caller holds `inst`.
-    Ok(unsafe { &*(state as *const FmuStateData) })
+    Ok(&*(state as *const FmuStateData))
 }
 
 #[no_mangle]
@@ -832,8 +786,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         let data = state_data(inst);
         inst.log
             .event(|| format!("fmi2GetFMUstate at t = {}", data.time));
-        // SAFETY: FMUstate is non-null (checked above), the master's pointer to a state.
-        unsafe { store_state(inst, F, FMUstate, data) }
+        store_state(inst, F, FMUstate, data)
     })
 }
 
@@ -841,8 +794,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> Fmi2Status {
     const F: Func = Func::SetFMUstate;
     guarded(c, F, |inst| {
-        // SAFETY: `registered` checks that the state is non-null and this instance's.
-        let data = match unsafe { registered(inst, F, FMUstate) } {
+        let data = match registered(inst, F, FMUstate) {
             Ok(d) => d.clone(),
             Err(s) => return s,
         };
@@ -874,19 +826,15 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> Fmi2Status {
     const F: Func = Func::FreeFMUstate;
     guarded(c, F, |inst| {
-        // SAFETY: FMUstate is checked for NULL before it is read; the master's pointer.
-        if FMUstate.is_null() || unsafe { (*FMUstate).is_null() } {
+        if FMUstate.is_null() || (*FMUstate).is_null() {
             return Fmi2Status::OK;
         }
-        // SAFETY: non-null (checked above).
-        let p = unsafe { *FMUstate };
+        let p = *FMUstate;
         if !inst.fmu_states.remove(&(p as usize)) {
             return fail(inst, F, "FMUstate is not a state of this instance (made by another instance, or already freed)");
         }
-        // SAFETY: it was registered (just unregistered, so freed once), made by Box::into_raw.
-        drop(unsafe { Box::from_raw(p as *mut FmuStateData) });
-        // SAFETY: non-null (checked above).
-        unsafe { *FMUstate = std::ptr::null_mut() };
+        drop(Box::from_raw(p as *mut FmuStateData));
+        *FMUstate = std::ptr::null_mut();
         Fmi2Status::OK
     })
 }
@@ -902,15 +850,13 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         if size.is_null() {
             return fail(inst, F, "size is NULL");
         }
-        // SAFETY: `registered` checks that the state is non-null and this instance's.
-        let data = match unsafe { registered(inst, F, FMUstate) } {
+        let data = match registered(inst, F, FMUstate) {
             Ok(d) => d,
             Err(s) => return s,
         };
         match snapshot::serialize(data, &inst.guid) {
             Ok(bytes) => {
-                // SAFETY: non-null (checked above), the master's size_t.
-                unsafe { *size = bytes.len() };
+                *size = bytes.len();
                 Fmi2Status::OK
             }
             Err(e) => fail(inst, F, e),
@@ -930,8 +876,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
         if serializedState.is_null() {
             return fail(inst, F, "serializedState is NULL");
         }
-        // SAFETY: `registered` checks that the state is non-null and this instance's.
-        let data = match unsafe { registered(inst, F, FMUstate) } {
+        let data = match registered(inst, F, FMUstate) {
             Ok(d) => d,
             Err(s) => return s,
         };
@@ -946,10 +891,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 format!("size = {size} is out of range: the state needs {} bytes (fmi2SerializedFMUstateSize)", bytes.len()),
             );
         }
-        // SAFETY: non-null (checked above) and, the master says, `size` ≥ bytes.len() bytes.
-        unsafe {
-            std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, bytes.len())
-        };
+        std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, bytes.len());
         Fmi2Status::OK
     })
 }
@@ -972,8 +914,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let bytes: &[u8] = if size == 0 {
             &[]
         } else {
-            // SAFETY: non-null (checked above); the master passes `size` readable bytes.
-            unsafe { std::slice::from_raw_parts(serializedState as *const u8, size) }
+            std::slice::from_raw_parts(serializedState as *const u8, size)
         };
         let data = match snapshot::deserialize(bytes, &inst.guid) {
             Ok(d) => d,
@@ -997,8 +938,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 "the state claims state machine state Fatal, which is never saved",
             );
         }
-        // SAFETY: FMUstate is non-null (checked above), the master's pointer to a state.
-        unsafe { store_state(inst, F, FMUstate, data) }
+        store_state(inst, F, FMUstate, data)
     })
 }
 
@@ -1195,8 +1135,7 @@ pub unsafe extern "C" fn fmi2GetStatus(
             return fail(inst, F, "value is NULL");
         }
         if s == FMI2_DO_STEP_STATUS {
-            // SAFETY: non-null (checked above), the master's fmi2Status.
-            unsafe { *value = inst.last_step_status };
+            *value = inst.last_step_status;
             return Fmi2Status::OK;
         }
         fail(inst, F, format!("{} is not available here (fmi2DoStep never returns fmi2Pending); fmi2GetStatus answers fmi2DoStepStatus", status_kind_name(s)))
@@ -1215,8 +1154,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
             return fail(inst, F, "value is NULL");
         }
         if s == FMI2_LAST_SUCCESSFUL_TIME {
-            // SAFETY: non-null (checked above), the master's fmi2Real.
-            unsafe { *value = inst.last_successful_time };
+            *value = inst.last_successful_time;
             return Fmi2Status::OK;
         }
         fail(
@@ -1261,8 +1199,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
         if s == FMI2_TERMINATED {
             // The FMU never asks to end the simulation: after fmi2Discard a master may
             // restore an earlier state and continue.
-            // SAFETY: non-null (checked above), the master's fmi2Boolean.
-            unsafe { *value = FMI2_FALSE };
+            *value = FMI2_FALSE;
             return Fmi2Status::OK;
         }
         fail(

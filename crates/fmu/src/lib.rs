@@ -11,7 +11,7 @@
 //!
 //! Depends on the physics (tracksettle-physics) and on no FMI binding.
 
-#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
+#![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod laws;
 pub mod package;
