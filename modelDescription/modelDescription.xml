@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TrackSettlement"
-  guid="{176befb3-f2e6-f833-3ad1-93186b5902bc}"
+  guid="{a49c3600-e1e9-3289-4c49-38239cd67f26}"
   description="Ballasted track settlement under repeated passages of a half bogie: case study 1 (80 sleepers, 109.7 +- 14.9 MN/m within 60-132, seeded; data/tracks/case1.csv); default vehicle class91, default law semi-analytical (closed form)"
   version="0.1.0"
   generationTool="tracksettle 0.1.0"
@@ -271,7 +271,7 @@
       <Real unit="m" start="6" min="1" max="1000"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="cyclesPerPassage" valueReference="56" description="Load cycles (delta N) applied at the end of each passage" causality="input" variability="continuous">
+    <ScalarVariable name="cyclesPerPassage" valueReference="56" description="Load cycles (delta N) applied at the end of each passage" causality="input" variability="discrete">
       <Real unit="1" start="1000" min="0"/>
     </ScalarVariable>
     <!-- 58 -->
@@ -3214,6 +3214,18 @@
     <ScalarVariable name="lossOfContactSteps" valueReference="791" description="Time steps of the last completed passage in which a wheel had lost contact" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- 793 -->
+    <ScalarVariable name="solver.maxPassageWork" valueReference="792" description="Most work one passage may take, in DOF-steps (internal steps per passage x track DOFs integrated per step); parameters estimated above it are refused at fmi2ExitInitializationMode with the estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2000000000" min="1000000" max="1e16"/>
+    </ScalarVariable>
+    <!-- 794 -->
+    <ScalarVariable name="failure.continueRun" valueReference="793" description="After a track failure go on: the step returns fmi2OK, trackFailed is true, the failed sleepers are named in a Warning and their settlement is held (false: fmi2Discard and fmi2Terminated)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 795 -->
+    <ScalarVariable name="trackFailed" valueReference="794" description="A track failure (settlement law failure or long loss of contact) has happened in this run" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -3791,6 +3803,7 @@
       <Unknown index="790"/>
       <Unknown index="791"/>
       <Unknown index="792"/>
+      <Unknown index="795"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="58"/>
@@ -4368,6 +4381,7 @@
       <Unknown index="790"/>
       <Unknown index="791"/>
       <Unknown index="792"/>
+      <Unknown index="795"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

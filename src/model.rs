@@ -6,11 +6,26 @@
 //!
 //! Passage k lasts [`Passage::duration`] = `n_steps · dt` seconds of simulation time; the
 //! engine's internal step is fixed, so a passage is always the same `n_steps` steps however a
-//! master slices time. [`Model::advance_to`] runs every internal step whose end time is
-//! ≤ the communication point (+ a tolerance of 10⁻⁶·dt against rounding of the master's
-//! time arithmetic). A step that ends mid-passage leaves the vehicle there; a step spanning
+//! master slices time. A step that ends mid-passage leaves the vehicle there; a step spanning
 //! several passages runs them all. So one step of `passageDuration` is exactly one passage,
 //! and many small steps give the same result bit for bit.
+//!
+//! # Where a passage ends (one rule for every master's time arithmetic)
+//! Masters round time their own way (libcosim truncates step sizes to whole nanoseconds,
+//! fmpy computes t = start + k·h, others sum h). So, with tol = [`step_end_tolerance`]`(dt)`
+//! = max(10⁻⁴·dt, 5 ns):
+//! * [`Model::advance_to`] runs every internal step whose end is ≤ the communication point
+//!   plus tol. tol exceeds nanosecond truncation and floating-point drift, and is at most 5 %
+//!   of dt, so no master completes an internal step it did not reach.
+//! * A passage that ends within tol of the communication point ends *at* the communication
+//!   point: the next passage starts at the master's time, so no drift accumulates over any
+//!   number of passages (the model's clock follows the master's). Within one call, passage
+//!   ends are computed as `origin + j·duration` (a product, not a running sum).
+//! * The model's time is the communication point after every call; a master's
+//!   `currentCommunicationPoint` within tol of it is adopted ([`Model::adopt_time`]).
+//! * Times whose resolution is too coarse for dt (ulp(t) > tol/64, see
+//!   [`max_resolvable_time`]) are refused, and every call runs a bounded number of
+//!   internal steps.
 //!
 //! At the end of every passage ([`Model::complete_passage`]):
 //! 1. each measured sleeper's peaks become one load cycle ([`CycleLoad`]: static wheel load
@@ -47,9 +62,69 @@ use crate::track::Track;
 use crate::vehicle::VehicleParams;
 use crate::{Result, GRAVITY};
 
-/// Relative tolerance (in internal steps) when deciding whether a step ends by the
-/// communication point.
-const STEP_END_TOLERANCE: f64 = 1e-6;
+/// Tolerance, relative to the internal step dt, within which an internal step counts as
+/// ending at the communication point: 1e-4·dt = 20 ns at the default dt of 0.2 ms.
+pub const STEP_END_TOLERANCE_REL: f64 = 1e-4;
+/// Least tolerance [s]: above libcosim's truncation of step sizes to whole nanoseconds.
+pub const STEP_END_TOLERANCE_ABS: f64 = 5e-9;
+/// Times must resolve the tolerance this many times over (ulp(t) ≤ tol / 64).
+const TIME_RESOLUTION_MARGIN: f64 = 64.0;
+
+/// Tolerance [s] within which a step ends at the communication point, for internal step `dt`.
+pub fn step_end_tolerance(dt: f64) -> f64 {
+    (STEP_END_TOLERANCE_REL * dt).max(STEP_END_TOLERANCE_ABS)
+}
+
+/// Largest |t| [s] at which an internal step `dt` [s] is still resolved: every |t| below it
+/// has ulp(t) ≤ step_end_tolerance(dt) / 64 (IEEE 754 binary64: ulp(t) = 2^(e−52) for
+/// 2^e ≤ t < 2^(e+1)). 2^21 s = 2.1e6 s (24 days) at the default dt of 0.2 ms.
+pub fn max_resolvable_time(dt: f64) -> f64 {
+    let ulp = step_end_tolerance(dt) / TIME_RESOLUTION_MARGIN;
+    2f64.powi(ulp.log2().floor() as i32 + 53)
+}
+
+/// Refuse a time `t` [s] named `name` that cannot resolve the internal step `dt` [s] (at
+/// t = 1e17 even t + passageDuration == t, so no step would ever end).
+pub fn check_time_resolves(name: &str, t: f64, dt: f64) -> Result<()> {
+    let limit = max_resolvable_time(dt);
+    if t.is_finite() && t.abs() < limit {
+        return Ok(());
+    }
+    Err(Error::invalid(
+        name,
+        t,
+        format!(
+            "a finite time in (-{limit}, {limit}) s: beyond it the resolution of a double, ulp(t), exceeds 1/{TIME_RESOLUTION_MARGIN} of the {:e} s tolerance on the internal step dt = {dt:e} s",
+            step_end_tolerance(dt)
+        ),
+    ))
+}
+
+/// Refuse parameters whose passage would take more than `solver.maxPassageWork` DOF-steps
+/// (estimated without building anything).
+fn check_passage_work(params: &ModelParams, speed: f64) -> Result<()> {
+    let mut vehicle = params.vehicle.clone();
+    vehicle.speed = speed;
+    let work = Passage::work_estimate(&params.track, &vehicle, &params.solver);
+    let limit = params.solver.max_passage_work;
+    if work.dof_steps() <= limit {
+        return Ok(());
+    }
+    Err(Error::invalid(
+        "solver.maxPassageWork",
+        limit,
+        format!(
+            "at least {:.3e} DOF-steps, the estimated work of one passage ({:.0} internal steps x {} DOFs integrated per step, about {:.1e} s at {NS_PER_DOF_STEP} ns per DOF-step): raise solver.timeStep, switch solver.window on, use fewer solver.elementsPerBay or run-in/run-out sleepers, or raise solver.maxPassageWork (up to 1e16)",
+            work.dof_steps(),
+            work.steps,
+            work.dofs,
+            work.dof_steps() * NS_PER_DOF_STEP * 1e-9
+        ),
+    ))
+}
+
+/// Time per integrated DOF and step measured for case study 1 (README, "Speed") [ns].
+const NS_PER_DOF_STEP: f64 = 12.9;
 
 /// Largest fraction of a passage's time steps in which a wheel may be out of contact [1]
 /// before the passage counts as failed (fmi2Discard): the Hertz contact takes short flights,
@@ -72,6 +147,10 @@ pub struct ModelParams {
     /// Every law's constants.
     pub law_params: LawParams,
     pub solver: SolverParams,
+    /// After a track failure go on (the failure flagged in the outputs, failed sleepers held
+    /// at their level) instead of stopping. FMU: `failure.continueRun`.
+    #[serde(default)]
+    pub continue_after_failure: bool,
 }
 
 impl ModelParams {
@@ -131,6 +210,9 @@ pub struct Progress {
     pub speed_pending: bool,
     /// The speed the passage in progress runs at [m/s].
     pub running_speed: f64,
+    /// A track failure (law failure or long loss of contact) has happened in this run.
+    #[serde(default)]
+    pub track_failed: bool,
 }
 
 impl Progress {
@@ -148,6 +230,7 @@ impl Progress {
             last_loss_of_contact_steps: 0,
             speed_pending: false,
             running_speed: params.vehicle.speed,
+            track_failed: false,
         }
     }
 }
@@ -263,6 +346,9 @@ impl Model {
     /// of the current passage has been taken yet).
     pub fn set_speed(&mut self, speed: f64) -> Result<()> {
         crate::error::ensure_positive("vehicle.speed", speed)?;
+        if self.running {
+            check_passage_work(&self.params, speed)?;
+        }
         if !self.running {
             self.params.vehicle.speed = speed;
             self.progress.running_speed = speed;
@@ -301,6 +387,7 @@ impl Model {
     pub fn prepare(&mut self) -> Result<()> {
         if self.engine.is_none() || self.dirty {
             self.params.validate()?;
+            check_passage_work(&self.params, self.params.vehicle.speed)?;
             self.engine = None;
             let mut passage = Passage::new(
                 &self.params.track,
@@ -347,6 +434,7 @@ impl Model {
         }
         self.check_inputs()?;
         self.prepare()?;
+        check_time_resolves("startTime", start_time, self.engine_mut()?.dt())?;
         self.progress.time = start_time;
         self.progress.passage_start = start_time;
         self.running = true;
@@ -370,6 +458,11 @@ impl Model {
     /// Time one passage takes at the speed of the passage in progress [s].
     pub fn passage_duration(&mut self) -> Result<f64> {
         Ok(self.engine_mut()?.duration())
+    }
+
+    /// The internal time step of the passage in progress [s] (0 before the engine is built).
+    pub fn passage_dt(&self) -> f64 {
+        self.engine_ref().map_or(0.0, |p| p.dt())
     }
 
     /// Like [`Model::passage_duration`] without building (None when not built yet).
@@ -401,6 +494,31 @@ impl Model {
         self.progress.laws.iter().filter(|s| s.out_of_range).count()
     }
 
+    /// [`step_end_tolerance`] for the internal step now (the absolute floor before the
+    /// engine is built) [s].
+    pub fn time_tolerance(&self) -> f64 {
+        step_end_tolerance(self.passage_dt())
+    }
+
+    /// Take a master's time `t` [s] as the model's time when it lies within
+    /// [`Model::time_tolerance`] of it (at a passage boundary the passage then starts at `t`
+    /// too: the model's clock follows the master's).
+    pub fn adopt_time(&mut self, t: f64) -> Result<()> {
+        let tol = self.time_tolerance();
+        if !(t.is_finite() && (t - self.progress.time).abs() <= tol) {
+            return Err(Error::invalid(
+                "currentCommunicationPoint",
+                t,
+                format!("the FMU's time {} within {tol:e} [s]", self.progress.time),
+            ));
+        }
+        if self.engine_ref().is_none_or(|p| p.steps_done() == 0) {
+            self.progress.passage_start = t;
+        }
+        self.progress.time = t;
+        Ok(())
+    }
+
     /// Advance by `h` seconds from the model's own time.
     pub fn advance(&mut self, h: f64) -> Result<StepOutcome> {
         let target = self.progress.time + h;
@@ -425,6 +543,7 @@ impl Model {
             ));
         }
         self.check_inputs()?;
+        check_time_resolves("communication point", target, self.engine_mut()?.dt())?;
         // What a step can change: the progress, the engine's dynamic state and the speed the
         // engine runs at (the parameters themselves do not change while stepping).
         let saved_progress = self.progress.clone();
@@ -453,23 +572,46 @@ impl Model {
     }
 
     fn advance_inner(&mut self, target: f64) -> Result<StepOutcome> {
+        // Passage ends are `origin + whole·duration` (no running sum to drift), restarted
+        // when the duration changes or an end is put onto the master's clock.
+        let mut origin = self.progress.passage_start;
+        let mut whole = 0u64;
+        let mut budget = self.step_budget(self.progress.time, target)?;
         loop {
             let passage_start = self.progress.passage_start;
             let passage = self.engine_mut()?;
-            let dt = passage.dt();
-            let n = passage.n_steps();
-            let k = passage.steps_done();
+            let (dt, n, k) = (passage.dt(), passage.n_steps(), passage.steps_done());
+            let tol = step_end_tolerance(dt);
             let step_end = passage_start + (k + 1) as f64 * dt;
-            if step_end > target + STEP_END_TOLERANCE * dt {
+            if step_end > target + tol {
                 break;
             }
+            if budget == 0 {
+                return Err(Error::Numerical(format!(
+                    "the step to t = {target} s needs more internal steps of dt = {dt:e} s than the time span allows: the time cannot resolve dt"
+                )));
+            }
+            budget -= 1;
             passage.step()?;
             if passage.steps_done() >= n {
-                let end = passage_start + n as f64 * dt;
+                let duration = passage.duration();
+                whole += 1;
+                let mut end = origin + whole as f64 * duration;
+                if (end - target).abs() <= tol {
+                    // The clock follows the master's.
+                    end = target;
+                }
                 let failure = self.complete_passage()?;
                 self.progress.passage_start = end;
+                let next_duration = self.engine_ref().map_or(duration, |p| p.duration());
+                if end == target || next_duration != duration {
+                    origin = end;
+                    whole = 0;
+                }
+                budget = self.step_budget(end, target)?;
                 if let Some((sleepers, message)) = failure {
                     self.progress.time = end;
+                    self.progress.track_failed = true;
                     return Ok(StepOutcome::Failed {
                         time: end,
                         sleepers,
@@ -480,6 +622,13 @@ impl Model {
         }
         self.progress.time = target;
         Ok(StepOutcome::Completed)
+    }
+
+    /// Most internal steps that can end in (from, target]: a guard so that no call runs
+    /// unbounded whatever the time arithmetic does.
+    fn step_budget(&mut self, from: f64, target: f64) -> Result<u64> {
+        let dt = self.engine_mut()?.dt();
+        Ok(((target - from).max(0.0) / dt * (1.0 + 1e-9)).ceil() as u64 + 3)
     }
 
     /// The end of a passage: peaks → cycle loads → law → levels → restart. Returns the

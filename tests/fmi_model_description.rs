@@ -102,6 +102,22 @@ fn structure_follows_fmi_2() {
     assert_ne!(other.table().guid(), table.guid());
 }
 
+/// cyclesPerPassage is read once, at a passage's end: declared discrete, so that masters
+/// (fmusim, the FMI Compliance Checker) hold it between input rows instead of interpolating.
+#[test]
+fn cycles_per_passage_is_a_discrete_input() {
+    let (config, _) = config_for("case1", "class91", 4, None).unwrap();
+    let xml = config.model_description().unwrap();
+    let line = xml
+        .lines()
+        .find(|l| l.contains("name=\"cyclesPerPassage\""))
+        .expect("cyclesPerPassage in the XML");
+    assert!(
+        line.contains("causality=\"input\" variability=\"discrete\""),
+        "{line}"
+    );
+}
+
 #[test]
 fn documentation_lists_every_variable() {
     let (config, _) = config_for("case1", "class91", 4, None).unwrap();
@@ -195,6 +211,7 @@ fn every_parameter_field_is_covered() {
     covered(
         &[
             "time_step",
+            "max_passage_work",
             "elements_per_bay",
             "run_in_sleepers",
             "run_out_sleepers",

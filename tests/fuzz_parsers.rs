@@ -319,6 +319,7 @@ fn model_json() -> String {
                 law: LawKind::Guerin,
                 law_params: LawParams::default(),
                 solver: Default::default(),
+                continue_after_failure: false,
             },
         )
         .to_json()

@@ -228,3 +228,89 @@ fn a_cycle_count_that_would_overflow_is_an_error_not_an_infinite_output() {
     assert_eq!(f.step(0.0, 2.0 * d), Fmi2Status::OK);
     assert_eq!(f.real("cycles"), 2000.0);
 }
+
+fn terminated(f: &Fmu) -> bool {
+    let mut v: fmi2Boolean = -1;
+    let s = unsafe { fmi2GetBooleanStatus(f.c, FMI2_TERMINATED, &mut v) };
+    assert_eq!(s, Fmi2Status::OK, "{:?}", f.messages());
+    v != FMI2_FALSE
+}
+
+/// σu so low that the semi-analytical law fails at the end of the first passage.
+fn failing_track(tag: &str) -> Fmu {
+    let (dir, cfg) = resources(
+        tag,
+        &small_params(&[100e6, 60e6, 130e6], LawKind::SemiAnalyticalNumerical),
+    );
+    let f = Fmu::new(&dir, &cfg);
+    assert_eq!(f.set_real("settlement.semi.sigmaT0", 0.0), Fmi2Status::OK);
+    assert_eq!(f.set_real("settlement.semi.sigmaU", 1e3), Fmi2Status::OK);
+    f
+}
+
+#[test]
+fn a_track_failure_asks_the_master_to_terminate() {
+    // FMI 2.0.4 §4.2.3: fmi2GetBooleanStatus(fmi2Terminated) = true, the slave wants to end.
+    let f = failing_track("terminated");
+    f.init();
+    let d = f.real("passageDuration");
+    assert!(!terminated(&f), "not before any failure");
+    let before = f.get_state();
+    assert_eq!(f.step(0.0, 2.0 * d), Fmi2Status::Discard);
+    assert!(terminated(&f), "after the track failure");
+    // Restoring a state from before the failure withdraws the request.
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, before) }, Fmi2Status::OK);
+    assert!(!terminated(&f), "after fmi2SetFMUstate");
+    assert_eq!(f.step(0.0, 0.5 * d), Fmi2Status::OK);
+    assert!(!terminated(&f));
+}
+
+#[test]
+fn with_continue_run_a_track_failure_is_flagged_and_the_run_goes_on() {
+    let f = failing_track("continue");
+    assert_eq!(f.set_boolean("failure.continueRun", true), Fmi2Status::OK);
+    f.init();
+    let d = f.real("passageDuration");
+    assert!(!f.boolean("trackFailed"));
+    assert_eq!(f.step(0.0, d), Fmi2Status::OK, "{:?}", f.messages());
+    assert!(f.boolean("trackFailed"));
+    assert!(!terminated(&f));
+    let failed: Vec<usize> = (1..=3)
+        .filter(|i| f.boolean(&format!("sleeper[{i}].failed")))
+        .collect();
+    assert!(!failed.is_empty());
+    assert_eq!(f.integer("failedSleepers") as usize, failed.len());
+    // Named in a Warning.
+    let named = f.logs.0.lock().unwrap().iter().any(|(s, _, m)| {
+        *s == Fmi2Status::Warning
+            && m.contains("track failure")
+            && failed.iter().all(|i| m.contains(&format!("sleeper[{i}]")))
+    });
+    assert!(named, "{:?}", f.messages());
+    // The run goes on: more passages, every step fmi2OK, the failed sleepers held.
+    let held = f.sleepers("settlement");
+    for k in 1..5 {
+        assert_eq!(
+            f.step(k as f64 * d, d),
+            Fmi2Status::OK,
+            "{:?}",
+            f.messages()
+        );
+    }
+    assert_eq!(f.integer("passages"), 5);
+    assert!(f.boolean("trackFailed"));
+    let now = f.sleepers("settlement");
+    for &i in &failed {
+        assert_eq!(
+            now[i - 1].to_bits(),
+            held[i - 1].to_bits(),
+            "sleeper[{i}] held"
+        );
+    }
+    assert_all_finite(&f, "after running on");
+    // Without the parameter the same track stops with fmi2Discard.
+    let g = failing_track("stop");
+    g.init();
+    assert_eq!(g.step(0.0, d), Fmi2Status::Discard);
+    assert!(g.boolean("trackFailed"));
+}

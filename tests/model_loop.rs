@@ -16,6 +16,7 @@ fn params(law: LawKind) -> ModelParams {
         law,
         law_params: LawParams::default(),
         solver: SolverParams::default(),
+        continue_after_failure: false,
     }
 }
 

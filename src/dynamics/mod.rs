@@ -51,7 +51,7 @@ mod passage;
 
 use serde::{Deserialize, Serialize};
 
-pub use passage::Passage;
+pub use passage::{Passage, PassageWork};
 
 use crate::error::ensure_in_range;
 use crate::{Error, Result};
@@ -83,7 +83,16 @@ pub struct SolverParams {
     pub window_ahead: f64,
     /// Window length behind the trailing wheel [m]. FMU: `solver.windowBehind`.
     pub window_behind: f64,
+    /// Most work one passage may take, in DOF-steps (internal steps × DOFs integrated per
+    /// step, [`Passage::work_estimate`]); parameters above it are refused before anything is
+    /// built. FMU: `solver.maxPassageWork`.
+    pub max_passage_work: f64,
 }
+
+/// Default of [`SolverParams::max_passage_work`]: 2e9 DOF-steps, about 26 s at the 12.9 ns
+/// per DOF-step measured for case study 1 (README, "Speed"), so about a minute on a
+/// machine half as fast. The case studies need at most ~6e7 (case 2, freight, no window).
+pub const DEFAULT_MAX_PASSAGE_WORK: f64 = 2e9;
 
 impl Default for SolverParams {
     fn default() -> Self {
@@ -97,6 +106,7 @@ impl Default for SolverParams {
             window: true,
             window_ahead: 6.0,
             window_behind: 6.0,
+            max_passage_work: DEFAULT_MAX_PASSAGE_WORK,
         }
     }
 }
@@ -129,6 +139,7 @@ impl SolverParams {
         ensure_in_range("solver.leadOut", self.lead_out, 0.0, 1000.0)?;
         ensure_in_range("solver.windowAhead", self.window_ahead, 1.0, 1000.0)?;
         ensure_in_range("solver.windowBehind", self.window_behind, 1.0, 1000.0)?;
+        ensure_in_range("solver.maxPassageWork", self.max_passage_work, 1e6, 1e16)?;
         Ok(())
     }
 }

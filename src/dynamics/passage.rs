@@ -41,6 +41,39 @@ struct Mesh {
 }
 
 impl Mesh {
+    fn new(track: &Track, solver: &SolverParams) -> Self {
+        let ne = solver.elements_per_bay;
+        let n_in = solver.run_in_sleepers;
+        let n_meas = track.n_sleepers();
+        let n_sl = n_in + n_meas + solver.run_out_sleepers;
+        let n_nodes = (n_sl - 1) * ne + 1;
+        let a = track.params.sleeper_spacing;
+        Mesh {
+            ne,
+            n_sl,
+            n_in,
+            n_meas,
+            n_nodes,
+            n_dof: 2 * n_nodes + n_sl,
+            a,
+            le: a / ne as f64,
+            x0: -(n_in as f64) * a,
+        }
+    }
+
+    /// DOFs integrated per step: the largest window the run can need, or the whole track.
+    fn integrated_dofs(&self, solver: &SolverParams, vehicle: &VehicleParams) -> usize {
+        if !solver.window {
+            return self.n_dof;
+        }
+        let bays = ((solver.window_ahead + solver.window_behind + vehicle.wheelbase) / self.a)
+            .ceil() as usize
+            + WINDOW_SLACK
+            + 4;
+        let (d0, d1) = self.dof_range(0, bays.min(self.n_sl - 1));
+        (d1 - d0).min(self.n_dof)
+    }
+
     #[inline]
     fn off(&self, node: usize) -> usize {
         2 * node + node.div_ceil(self.ne)
@@ -67,6 +100,30 @@ impl Mesh {
             self.off(sl_first * self.ne),
             self.off(sl_last * self.ne) + 3,
         )
+    }
+}
+
+/// Distance the leading wheel travels in one passage [m].
+fn travel(track: &Track, vehicle: &VehicleParams, solver: &SolverParams) -> f64 {
+    track.length() + solver.lead_in + solver.lead_out + vehicle.wheelbase
+}
+
+/// Internal steps of a passage of `duration` [s] at target step `time_step` [s].
+fn steps_per_passage(duration: f64, time_step: f64) -> f64 {
+    (duration / time_step).ceil().max(1.0)
+}
+
+/// The cost of one passage: `steps` internal steps, each integrating `dofs` track DOFs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PassageWork {
+    pub steps: f64,
+    pub dofs: usize,
+}
+
+impl PassageWork {
+    /// DOF-steps of one passage (what the time a passage takes is proportional to).
+    pub fn dof_steps(&self) -> f64 {
+        self.steps * self.dofs as f64
     }
 }
 
@@ -168,24 +225,15 @@ impl Passage {
         vehicle.validate()?;
         solver.validate()?;
         let tp = &track.params;
-        let ne = solver.elements_per_bay;
-        let n_meas = track.n_sleepers();
-        let n_in = solver.run_in_sleepers;
-        let n_sl = n_in + n_meas + solver.run_out_sleepers;
-        let n_nodes = (n_sl - 1) * ne + 1;
-        let a = tp.sleeper_spacing;
-        let mut mesh = Mesh {
-            ne,
-            n_sl,
-            n_in,
-            n_meas,
-            n_nodes,
-            n_dof: 0,
-            a,
-            le: a / ne as f64,
-            x0: -(n_in as f64) * a,
-        };
-        mesh.n_dof = 2 * n_nodes + n_sl;
+        let mesh = Mesh::new(track, solver);
+        let (ne, n_meas, n_in, n_sl, n_nodes, a) = (
+            mesh.ne,
+            mesh.n_meas,
+            mesh.n_in,
+            mesh.n_sl,
+            mesh.n_nodes,
+            mesh.a,
+        );
 
         // Start and end positions must leave rail beyond the wheels.
         let x_lead0 = -solver.lead_in;
@@ -360,16 +408,7 @@ impl Passage {
             mesh,
         };
         // Largest window the run can need (the columns are allocated once).
-        p.col_cap = if solver.window {
-            let bays = ((solver.window_ahead + solver.window_behind + vehicle.wheelbase) / a).ceil()
-                as usize
-                + WINDOW_SLACK
-                + 4;
-            let (d0, d1) = p.mesh.dof_range(0, bays.min(n_sl - 1));
-            (d1 - d0).min(nd)
-        } else {
-            nd
-        };
+        p.col_cap = p.mesh.integrated_dofs(solver, vehicle);
         p.cols = vec![0.0; 2 * N_SLOTS * p.col_cap];
         p.set_time_step()?;
         p.restart()?;
@@ -379,7 +418,7 @@ impl Passage {
     /// dt, n_steps and the effective stiffnesses for the current speed.
     fn set_time_step(&mut self) -> Result<()> {
         let dur = self.travel() / self.speed;
-        let n = (dur / self.solver.time_step).ceil().max(1.0);
+        let n = steps_per_passage(dur, self.solver.time_step);
         if n > 1e8 {
             return Err(Error::invalid(
                 "solver.timeStep",
@@ -414,7 +453,24 @@ impl Passage {
 
     /// Distance the leading wheel travels in one passage [m].
     fn travel(&self) -> f64 {
-        self.track.length() + self.solver.lead_in + self.solver.lead_out + self.vehicle.wheelbase
+        travel(&self.track, &self.vehicle, &self.solver)
+    }
+
+    /// What one passage with these parameters would cost, without assembling anything (so
+    /// it can refuse parameters whose passage would take days before memory is spent).
+    pub fn work_estimate(
+        track: &Track,
+        vehicle: &VehicleParams,
+        solver: &SolverParams,
+    ) -> PassageWork {
+        let mesh = Mesh::new(track, solver);
+        PassageWork {
+            steps: steps_per_passage(
+                travel(track, vehicle, solver) / vehicle.speed,
+                solver.time_step,
+            ),
+            dofs: mesh.integrated_dofs(solver, vehicle),
+        }
     }
 
     /// Sleeper levels (settlement, m, downwards positive, one per measured sleeper) used as

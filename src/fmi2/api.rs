@@ -27,7 +27,7 @@ use super::package::FmuConfig;
 use super::resources::{own_resources_dir, resource_dir};
 use super::snapshot::{self, FmuStateData};
 use super::vars::{self, Value, VarTable, VarType, Variable};
-use crate::model::StepOutcome;
+use crate::model::{check_time_resolves, StepOutcome};
 
 /// The longest communication step, in passages (a guard against a master passing a step of,
 /// say, 1e300 s, which would never return).
@@ -392,6 +392,16 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
         } else {
             None
         };
+        // A first check against the target step (dt <= solver.timeStep, so a time refused
+        // here is refused at fmi2ExitInitializationMode too, with the actual dt).
+        let time_step = inst.model.params().solver.time_step;
+        for (name, t) in [("startTime", Some(startTime)), ("stopTime", stop)] {
+            if let Some(t) = t {
+                if let Err(e) = check_time_resolves(name, t, time_step) {
+                    return fail(inst, Func::SetupExperiment, e);
+                }
+            }
+        }
         inst.start_time = startTime;
         inst.stop_time = stop;
         inst.time = startTime;
@@ -410,7 +420,14 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Fmi2Status {
     guarded(c, Func::ExitInitializationMode, |inst| {
-        match inst.model.initialize(inst.start_time) {
+        let initialized =
+            inst.model
+                .initialize(inst.start_time)
+                .and_then(|()| match inst.stop_time {
+                    Some(stop) => check_time_resolves("stopTime", stop, inst.model.passage_dt()),
+                    None => Ok(()),
+                });
+        match initialized {
         Ok(()) => {
             inst.state = State::StepComplete;
             inst.time = inst.start_time;
@@ -1014,11 +1031,14 @@ pub unsafe extern "C" fn fmi2DoStep(
                 ),
             );
         }
-        if !t.is_finite() || (t - inst.time).abs() > time_tolerance(inst.time) {
+        // Masters round time their own way: a point within the step-end tolerance of the
+        // FMU's time is the FMU's time (docs/fmu.md, "Time keeping"), adopted below.
+        let tol = inst.model.time_tolerance();
+        if !t.is_finite() || (t - inst.time).abs() > tol {
             return fail(
                 inst,
                 F,
-                format!("currentCommunicationPoint = {t} is out of range: expected the FMU's time {} [s]", inst.time),
+                format!("currentCommunicationPoint = {t} is out of range: expected the FMU's time {} within {tol:e} [s]", inst.time),
             );
         }
         if let Some(d) = inst.model.passage_duration_if_built() {
@@ -1043,9 +1063,12 @@ pub unsafe extern "C" fn fmi2DoStep(
                 );
             }
         }
+        if let Err(e) = inst.model.adopt_time(t) {
+            return fail(inst, F, e);
+        }
         let passages_before = inst.model.progress().passages;
         let out_of_range_before = inst.model.out_of_range_sleepers();
-        match inst.model.advance_to(t + h) {
+        match advance_reporting_failures(inst, t + h) {
             Ok(StepOutcome::Completed) => {
                 inst.time = t + h;
                 inst.last_successful_time = inst.time;
@@ -1105,6 +1128,34 @@ pub unsafe extern "C" fn fmi2DoStep(
             }
         }
     })
+}
+
+/// [`crate::model::Model::advance_to`]; with `failure.continueRun` a track failure is logged
+/// as a Warning (naming the failed sleepers) and the step goes on to `target`.
+fn advance_reporting_failures(inst: &mut Instance, target: f64) -> crate::Result<StepOutcome> {
+    loop {
+        let outcome = inst.model.advance_to(target)?;
+        match &outcome {
+            StepOutcome::Failed {
+                time,
+                sleepers,
+                message,
+            } if inst.model.params().continue_after_failure => {
+                let named: Vec<String> = sleepers
+                    .iter()
+                    .map(|i| format!("sleeper[{}]", i + 1))
+                    .collect();
+                inst.log.log(
+                    Fmi2Status::Warning,
+                    &format!(
+                        "fmi2DoStep: track failure at t = {time}: {message}; failed sleepers held at their level: {}; the run goes on (failure.continueRun = true, see trackFailed)",
+                        if named.is_empty() { "none new".to_string() } else { named.join(", ") }
+                    ),
+                );
+            }
+            _ => return Ok(outcome),
+        }
+    }
 }
 
 #[no_mangle]
@@ -1197,9 +1248,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
             return fail(inst, F, "value is NULL");
         }
         if s == FMI2_TERMINATED {
-            // The FMU never asks to end the simulation: after fmi2Discard a master may
-            // restore an earlier state and continue.
-            *value = FMI2_FALSE;
+            // FMI 2.0.4 §4.2.3: fmi2Terminated tells the master that the slave wants to end
+            // the simulation; so it does after a track failure (fmi2Discard). A master may
+            // still restore an earlier state (fmi2SetFMUstate clears it) and go on.
+            *value = if inst.last_step_status == Fmi2Status::Discard {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            };
             return Fmi2Status::OK;
         }
         fail(

@@ -172,6 +172,7 @@ pub fn config_for(
         law: law_from_number(law)?,
         law_params: LawParams::default(),
         solver: SolverParams::default(),
+        continue_after_failure: false,
     };
     params.validate()?;
     let description = format!(

@@ -249,6 +249,9 @@ pub enum VarId {
     FailedSleepers,
     OutOfRangeSleepers,
     LossOfContactSteps,
+    MaxPassageWork,
+    ContinueAfterFailure,
+    TrackFailed,
 }
 
 /// One row of the table.
@@ -702,7 +705,8 @@ impl VarTable {
             VarId::CyclesPerPassage,
             VarType::Real,
             Causality::Input,
-            Variability::Continuous,
+            // Discrete: read once, at the passage's end (masters hold it, never interpolate).
+            Variability::Discrete,
             Some("1"),
             "Load cycles (delta N) applied at the end of each passage",
             Some(Value::Real(crate::model::DEFAULT_CYCLES_PER_PASSAGE)),
@@ -873,6 +877,36 @@ impl VarTable {
             None,
             "Time steps of the last completed passage in which a wheel had lost contact",
         );
+        // Added after the variables above, so their value references stay as they were.
+        b.param(
+            "solver.maxPassageWork",
+            VarId::MaxPassageWork,
+            "1",
+            "Most work one passage may take, in DOF-steps (internal steps per passage x track DOFs integrated per step); parameters estimated above it are refused at fmi2ExitInitializationMode with the estimate",
+            s.max_passage_work,
+            c(1e6, 1e16),
+            "2e9: about 26 s at the 12.9 ns per DOF-step measured for case study 1 (README), about a minute on a machine half as fast (dynamics module)",
+        );
+        b.push(
+            "failure.continueRun",
+            VarId::ContinueAfterFailure,
+            VarType::Boolean,
+            Causality::Parameter,
+            Variability::Fixed,
+            None,
+            "After a track failure go on: the step returns fmi2OK, trackFailed is true, the failed sleepers are named in a Warning and their settlement is held (false: fmi2Discard and fmi2Terminated)",
+            Some(Value::Boolean(d.continue_after_failure)),
+            Range::Bool,
+            "false: stop at a track failure, as FMI 2.0 masters expect (CONTRACT.md)",
+        );
+        b.output(
+            "trackFailed",
+            VarId::TrackFailed,
+            VarType::Boolean,
+            Variability::Discrete,
+            None,
+            "A track failure (settlement law failure or long loss of contact) has happened in this run",
+        );
         let bytes = postcard::to_stdvec(d).unwrap_or_default();
         VarTable {
             vars: b.vars,
@@ -978,6 +1012,7 @@ pub fn get_real(table: &VarTable, model: &Model, id: VarId) -> f64 {
         VarId::LeadOut => p.solver.lead_out,
         VarId::WindowAhead => p.solver.window_ahead,
         VarId::WindowBehind => p.solver.window_behind,
+        VarId::MaxPassageWork => p.solver.max_passage_work,
         VarId::CyclesPerPassage => model.inputs().cycles_per_passage,
         VarId::PassageDuration => model.passage_duration_if_built().unwrap_or(0.0),
         VarId::ContactForce(j) => model.contact_force(j),
@@ -1023,6 +1058,8 @@ pub fn get_boolean(model: &Model, id: VarId) -> bool {
         VarId::Failed(i) => model.progress().laws[i].failed,
         VarId::OutOfRange(i) => model.progress().laws[i].out_of_range,
         VarId::Window => model.params().solver.window,
+        VarId::ContinueAfterFailure => model.params().continue_after_failure,
+        VarId::TrackFailed => model.progress().track_failed,
         _ => false,
     }
 }
@@ -1139,6 +1176,10 @@ pub fn set(table: &VarTable, model: &mut Model, var: &Variable, value: Value) ->
         VarId::Window => p.solver.window = matches!(value, Value::Boolean(true)),
         VarId::WindowAhead => p.solver.window_ahead = x,
         VarId::WindowBehind => p.solver.window_behind = x,
+        VarId::MaxPassageWork => p.solver.max_passage_work = x,
+        VarId::ContinueAfterFailure => {
+            p.continue_after_failure = matches!(value, Value::Boolean(true))
+        }
         VarId::SleeperStiffness(k) => p.track.stiffness[k] = x,
         _ => {
             return Err(Error::invalid(

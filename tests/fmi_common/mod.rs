@@ -72,6 +72,7 @@ pub fn small_params(stiffness: &[f64], law: LawKind) -> ModelParams {
         law,
         law_params: LawParams::default(),
         solver: SolverParams::default(),
+        continue_after_failure: false,
     }
 }
 
