@@ -183,6 +183,15 @@ fn a_start_time_that_cannot_resolve_the_step_is_refused() {
     let d = f.real("passageDuration");
     assert_eq!(f.step(1e6, d), Fmi2Status::OK);
     assert_eq!(f.integer("passages"), 1);
+    // A step whose end lies beyond the resolvable range (2^21 s at this dt) is refused too.
+    let g = small_at("near-limit", 55.0, 2.0e6);
+    assert_eq!(g.step(2.0e6, 2.0e5), Fmi2Status::Error);
+    assert!(
+        g.logged(&["communication point", "out of range", "a finite time in (-"]),
+        "{:?}",
+        g.messages()
+    );
+    assert_eq!(g.integer("passages"), 0, "nothing was run");
 }
 
 #[test]
