@@ -1,8 +1,9 @@
 //! Every function of the FMI 2.0 Co-Simulation API (`fmi2Functions.h`), exported unmangled
 //! from the cdylib (and callable from Rust through the rlib, which the tests do).
 //!
-//! Every entry point: (1) checks the instance pointer (NULL or not a live instance →
-//! fmi2Error); (2) checks the state machine ([`super::machine`]; an illegal call logs
+//! Every entry point: (1) checks the instance pointer against the registry of live
+//! instances (NULL, freed or never returned by fmi2Instantiate → fmi2Error, without reading
+//! the memory it points to); (2) checks the state machine ([`super::machine`]; an illegal call logs
 //! "fmi2X: Illegal call sequence." and returns fmi2Error without changing anything);
 //! (3) runs its body inside `catch_unwind`, so a panic never crosses into C: it is logged,
 //! the instance goes to state Error (recoverable by fmi2Reset or fmi2SetFMUstate) and
@@ -12,16 +13,19 @@
 //! # Safety
 //! These functions are called by an FMI master with the pointers FMI 2.0 prescribes: an
 //! instance returned by [`fmi2Instantiate`] and not yet freed, arrays of at least the
-//! given length, NUL-terminated strings. NULL pointers are detected and refused; other
-//! invalid pointers cannot be detected.
+//! given length, NUL-terminated strings. NULL pointers are detected and refused, and so
+//! are instance pointers that are not live; other invalid pointers (arrays shorter than
+//! their length, …) cannot be detected.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr};
 use std::fmt::Display;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::{Mutex, MutexGuard};
 
 use super::ffi::*;
-use super::instance::{Instance, Log, INSTANCE_MAGIC};
+use super::instance::{Instance, Log};
 use super::machine::{Func, State};
 use super::package::FmuConfig;
 use super::resources::{own_resources_dir, resource_dir};
@@ -48,16 +52,20 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
+/// The addresses of the live instances: returned by fmi2Instantiate, not yet freed by
+/// fmi2FreeInstance. A pointer is looked up here before it is dereferenced, so a freed,
+/// foreign or garbage pointer is refused without reading its memory. (A new instance may
+/// get the address of a freed one: it is then live again.)
+static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+
+fn live() -> MutexGuard<'static, BTreeSet<usize>> {
+    // The set is always consistent (insert and remove cannot panic half-way).
+    LIVE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// The live instance behind `c`, if it is one.
-unsafe fn instance_ptr(c: fmi2Component) -> Option<*mut Instance> {
-    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Instance>()) {
-        return None;
-    }
-    let p = c as *mut Instance;
-    if (*p).magic != INSTANCE_MAGIC {
-        return None;
-    }
-    Some(p)
+fn instance_ptr(c: fmi2Component) -> Option<*mut Instance> {
+    live().contains(&(c as usize)).then_some(c as *mut Instance)
 }
 
 /// Log `e` as the error of `func` and return fmi2Error.
@@ -72,7 +80,7 @@ fn guarded(
     func: Func,
     body: impl FnOnce(&mut Instance) -> Fmi2Status,
 ) -> Fmi2Status {
-    let Some(ptr) = (unsafe { instance_ptr(c) }) else {
+    let Some(ptr) = instance_ptr(c) else {
         return Fmi2Status::Error;
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
@@ -288,7 +296,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 dir.display()
             )
         });
-        Box::into_raw(inst) as fmi2Component
+        let c = Box::into_raw(inst) as fmi2Component;
+        live().insert(c as usize);
+        c
     }));
     result.unwrap_or_else(|p| {
         // A panic while instantiating (e.g. resources/model.json holding a value the
@@ -309,15 +319,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let Some(ptr) = instance_ptr(c) else {
+    // Unregistered first: from here on the pointer is refused like any unknown one.
+    if c.is_null() || !live().remove(&(c as usize)) {
         return;
-    };
+    }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let mut inst = Box::from_raw(ptr);
+        let mut inst = Box::from_raw(c as *mut Instance);
         for addr in inst.fmu_states.drain() {
             drop(Box::from_raw(addr as *mut FmuStateData));
         }
-        inst.magic = 0;
         drop(inst);
     }));
 }

@@ -1,5 +1,6 @@
-//! One FMU instance: everything `fmi2Component` points to (no global mutable state; any
-//! number of instances per process, each used from one thread at a time as FMI requires).
+//! One FMU instance: everything `fmi2Component` points to (the only global state is the
+//! registry of live instance addresses in [`super::api`]; any number of instances per
+//! process, each used from one thread at a time as FMI requires).
 
 use std::collections::HashSet;
 use std::ffi::{c_void, CString};
@@ -10,9 +11,6 @@ use super::ffi::{fmi2CallbackLogger, fmi2ComponentEnvironment, Fmi2Status};
 use super::machine::State;
 use super::vars::VarTable;
 use super::LOG_CATEGORIES;
-
-/// Marks a live instance (a cheap guard against a stale or foreign pointer).
-pub const INSTANCE_MAGIC: u64 = 0x5452_4b53_4554_4c31; // "TRKSETL1"
 
 /// Logging through the master's callback, filtered by category and the debug flag.
 ///
@@ -137,7 +135,6 @@ impl Log {
 
 /// The data behind one `fmi2Component`.
 pub struct Instance {
-    pub magic: u64,
     pub log: Log,
     pub state: State,
     pub table: VarTable,
@@ -161,7 +158,6 @@ impl Instance {
     pub fn new(log: Log, table: VarTable, guid: String, defaults: ModelParams) -> Self {
         let model = Model::new(defaults.clone());
         Instance {
-            magic: INSTANCE_MAGIC,
             log,
             state: State::Instantiated,
             table,

@@ -6,8 +6,8 @@
 //! * [`xml`]: `modelDescription.xml` and `documentation/index.html`, generated from it;
 //! * [`machine`]: the FMI 2.0 state machine as a table of allowed-state masks per function;
 //! * [`api`]: every `fmi2*` entry point of the CS interface (`extern "C"`, panics caught);
-//! * [`instance`]: one instance's data (no global mutable state), logging through the
-//!   master's callback;
+//! * [`instance`]: one instance's data (global: only the registry of live instances in
+//!   [`api`]), logging through the master's callback;
 //! * [`snapshot`]: FMU states and their versioned, checksummed byte serialization;
 //! * [`package`]: resources, configuration and the `.fmu` zip.
 //!

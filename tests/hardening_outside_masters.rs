@@ -1,0 +1,111 @@
+//! What an adversarial outside master found: refused calls that changed something, resource
+//! files that are not files, pointers to freed instances, huge array lengths, and numbers
+//! printed with hundreds of digits.
+
+#![allow(unused_imports)]
+
+mod fmi_common;
+
+use std::ffi::c_char;
+use std::path::{Path, PathBuf};
+
+use fmi_common::*;
+use tracksettle::fmi2::api::*;
+use tracksettle::fmi2::ffi::*;
+use tracksettle::fmi2::instance::{Instance, Log};
+use tracksettle::fmi2::machine::State;
+use tracksettle::fmi2::package::{FmuConfig, CONFIG_FILE};
+use tracksettle::fmi2::resources::{dir_to_uri, resource_dir};
+use tracksettle::fmi2::snapshot;
+
+// ----------------------------------------------------------------------------------------
+// Live instances
+// ----------------------------------------------------------------------------------------
+
+#[test]
+fn an_instance_not_made_by_fmi2_instantiate_is_refused_even_with_intact_memory() {
+    // A well-formed Instance whose address fmi2Instantiate never returned (as memory that
+    // still holds a freed instance's bytes would look): refused without being used.
+    let config = FmuConfig::new("forged", default_small());
+    let table = config.table();
+    let guid = table.guid();
+    let log = Log::new(None, std::ptr::null_mut(), "forged", false);
+    let mut forged = Box::new(Instance::new(log, table, guid, config.params));
+    let c = &mut *forged as *mut Instance as fmi2Component;
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            Fmi2Status::Error
+        );
+        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Error);
+        assert_eq!(fmi2Reset(c), Fmi2Status::Error);
+        fmi2FreeInstance(c); // must not free it (the Box below does)
+    }
+    assert_eq!(forged.state, State::Instantiated);
+    drop(forged);
+}
+
+/// Instantiate, free, then call the freed handle: every call is refused.
+fn call_a_freed_instance() {
+    let f = Fmu::small("freed");
+    let c = f.c;
+    std::mem::forget(f); // its Drop would free it again; free it by hand
+    unsafe {
+        fmi2FreeInstance(c);
+        let vr = [0u32];
+        let mut v = [0.0];
+        assert_eq!(
+            fmi2GetReal(c, vr.as_ptr(), 1, v.as_mut_ptr()),
+            Fmi2Status::Error
+        );
+        assert_eq!(
+            fmi2SetReal(c, vr.as_ptr(), 1, v.as_ptr()),
+            Fmi2Status::Error
+        );
+        assert_eq!(fmi2EnterInitializationMode(c), Fmi2Status::Error);
+        assert_eq!(fmi2Reset(c), Fmi2Status::Error);
+        fmi2FreeInstance(c); // a double free is ignored
+    }
+}
+
+#[test]
+fn calls_on_a_freed_instance_are_refused() {
+    call_a_freed_instance();
+}
+
+/// Set in the child process [`a_freed_instance_is_never_read_under_valgrind`] starts.
+const VALGRIND_CHILD: &str = "TRACKSETTLE_FREED_INSTANCE_CHILD";
+
+#[test]
+fn freed_instance_child() {
+    // The body valgrind watches; run natively it is one more check of the same calls.
+    call_a_freed_instance();
+    if std::env::var_os(VALGRIND_CHILD).is_some() {
+        eprintln!("child done");
+    }
+}
+
+#[test]
+fn a_freed_instance_is_never_read_under_valgrind() {
+    // valgrind is installed on every machine this project builds on: its absence fails.
+    let exe = std::env::current_exe().unwrap();
+    let out = std::process::Command::new("valgrind")
+        .args(["--error-exitcode=97", "--quiet"])
+        .arg(&exe)
+        .args([
+            "--exact",
+            "freed_instance_child",
+            "--test-threads=1",
+            "--nocapture",
+        ])
+        .env(VALGRIND_CHILD, "1")
+        .output()
+        .expect("valgrind must be installed (apt-get install valgrind)");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        out.status.success() && err.contains("child done"),
+        "{:?}\n{err}",
+        out.status
+    );
+    assert!(!err.contains("Invalid read"), "{err}");
+}
