@@ -109,3 +109,65 @@ fn a_freed_instance_is_never_read_under_valgrind() {
     );
     assert!(!err.contains("Invalid read"), "{err}");
 }
+
+// ----------------------------------------------------------------------------------------
+// Huge array lengths
+// ----------------------------------------------------------------------------------------
+
+#[test]
+fn a_huge_nvr_with_a_bad_reference_is_refused_without_allocating() {
+    let f = Fmu::small("huge-nvr");
+    let speed = f.vr("vehicle.speed");
+    let before = f.real_before_init("vehicle.speed");
+    let bad = f.table.vars.len() as u32 + 7;
+    // The bad reference first, then after a run of valid ones.
+    let refs = vec![bad];
+    let mut run = vec![speed; 100];
+    run.push(bad);
+    let values = vec![31.0; 101];
+    for (k, vrs) in [refs.as_slice(), run.as_slice()].iter().enumerate() {
+        for nvr in [usize::MAX / 2, usize::MAX / 32, 1 << 40] {
+            f.clear();
+            let st = unsafe { fmi2SetReal(f.c, vrs.as_ptr(), nvr, values.as_ptr()) };
+            assert_eq!(st, Fmi2Status::Error, "case {k}, nvr {nvr}");
+            assert!(
+                f.logged(&[
+                    "fmi2SetReal",
+                    &format!("value reference {bad} does not exist")
+                ]),
+                "case {k}, nvr {nvr}: {:?}",
+                f.messages()
+            );
+            assert!(!f.logged(&["internal error"]), "{:?}", f.messages());
+            assert_eq!(f.state(), State::Instantiated);
+            // Refused: nothing was set, not even the valid references before the bad one.
+            assert_eq!(f.real_before_init("vehicle.speed"), before);
+            let ints = vec![1i32; 101];
+            let st = unsafe { fmi2SetInteger(f.c, vrs.as_ptr(), nvr, ints.as_ptr()) };
+            assert_eq!(st, Fmi2Status::Error);
+            let st = unsafe { fmi2SetBoolean(f.c, vrs.as_ptr(), nvr, ints.as_ptr()) };
+            assert_eq!(st, Fmi2Status::Error);
+            assert!(!f.logged(&["internal error"]), "{:?}", f.messages());
+        }
+    }
+    // Getters write as they go and stop at the bad reference.
+    f.init();
+    let mut out = vec![0.0; 101];
+    let st = unsafe { fmi2GetReal(f.c, run.as_ptr(), usize::MAX / 2, out.as_mut_ptr()) };
+    assert_eq!(st, Fmi2Status::Error);
+    assert!(!f.logged(&["internal error"]), "{:?}", f.messages());
+}
+
+trait BeforeInit {
+    fn real_before_init(&self, name: &str) -> f64;
+}
+
+impl BeforeInit for Fmu {
+    /// The value of a parameter in state Instantiated (where fmi2GetReal is not allowed).
+    fn real_before_init(&self, name: &str) -> f64 {
+        let table = &self.table;
+        let inst = unsafe { &*(self.c as *const Instance) };
+        let v = table.by_name(name).unwrap();
+        tracksettle::fmi2::vars::get_real(table, &inst.model, v.id)
+    }
+}

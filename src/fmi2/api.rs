@@ -175,14 +175,18 @@ fn prepare_for_get(inst: &mut Instance, func: Func) -> Result<(), Fmi2Status> {
     Ok(())
 }
 
-/// The value-reference array, after checking that neither array is NULL.
-unsafe fn arrays<'a, T>(
+/// Refuse a NULL `vr[]` or `value[]`. The arrays are then read element by element as the
+/// value references are checked (never made into slices of `nvr` elements or copied into
+/// `nvr`-sized buffers): a wrong, huge `nvr` stops at the first bad value reference instead
+/// of making the FMU allocate or read far ahead. FMI 2.0 allows a value reference to
+/// repeat, so `nvr` itself has no upper bound.
+fn non_null<T>(
     inst: &Instance,
     func: Func,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-) -> Result<&'a [fmi2ValueReference], Fmi2Status> {
+) -> Result<(), Fmi2Status> {
     if vr.is_null() || value.is_null() {
         return Err(fail(
             inst,
@@ -190,7 +194,7 @@ unsafe fn arrays<'a, T>(
             format!("vr[] or value[] is NULL with nvr = {nvr}"),
         ));
     }
-    Ok(std::slice::from_raw_parts(vr, nvr))
+    Ok(())
 }
 
 // ---------------------------------------------------------------------------------------
@@ -465,8 +469,8 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Fmi2Status {
 // Getters and setters
 // ---------------------------------------------------------------------------------------
 
-/// The common part of fmi2GetReal/Integer/Boolean: check the arrays and the value
-/// references, bring the model up to date in InitializationMode, then read each value.
+/// The common part of fmi2GetReal/Integer/Boolean: check the arrays, bring the model up to
+/// date in InitializationMode, then check each value reference and write its value.
 unsafe fn get_values<T>(
     c: fmi2Component,
     func: Func,
@@ -480,17 +484,15 @@ unsafe fn get_values<T>(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, func, vr, nvr, value as *const T) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
+        if let Err(s) = non_null(inst, func, vr, nvr, value as *const T) {
+            return s;
+        }
         if let Err(s) = prepare_for_get(inst, func) {
             return s;
         }
-        let out = std::slice::from_raw_parts_mut(value, nvr);
-        for (k, &r) in vrs.iter().enumerate() {
-            match lookup(&inst.table, &inst.log, func, r, ty) {
-                Ok(v) => out[k] = read(inst, v.id),
+        for k in 0..nvr {
+            match lookup(&inst.table, &inst.log, func, *vr.add(k), ty) {
+                Ok(v) => *value.add(k) = read(inst, v.id),
                 Err(s) => return s,
             }
         }
@@ -558,76 +560,97 @@ pub unsafe extern "C" fn fmi2GetString(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value as *const fmi2String) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        match vrs.first() {
-            Some(&r) => match lookup(&inst.table, &inst.log, F, r, "String") {
-                Ok(_) => Fmi2Status::OK,
-                Err(s) => s,
-            },
-            None => Fmi2Status::OK,
+        if let Err(s) = non_null(inst, F, vr, nvr, value as *const fmi2String) {
+            return s;
+        }
+        match lookup(&inst.table, &inst.log, F, *vr, "String") {
+            Ok(_) => Fmi2Status::OK,
+            Err(s) => s,
         }
     })
 }
 
 /// The common part of the fmi2Set* functions: check every value first (type, causality and
 /// variability against the state, range), then apply them all, so a refused call changes
-/// nothing.
-fn set_values(
-    inst: &mut Instance,
+/// nothing. `value(k)` reads value[k]; it is called only after vr[k] was found valid.
+unsafe fn set_values(
+    c: fmi2Component,
     func: Func,
-    vrs: &[fmi2ValueReference],
-    values: &[Value],
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const impl Copy,
     ty: &str,
+    to_value: impl Fn(usize) -> Value,
 ) -> Fmi2Status {
-    let stepping = inst.state == State::StepComplete;
-    let mut chosen = Vec::with_capacity(vrs.len());
-    for (&r, &value) in vrs.iter().zip(values) {
-        let var = match lookup(&inst.table, &inst.log, func, r, ty) {
-            Ok(v) => v,
-            Err(s) => return s,
-        };
-        if !var.settable_before_init() {
-            return fail(
-                inst,
-                func,
-                format!(
-                    "{} (value reference {r}) is a{} {} and cannot be set",
-                    var.name,
-                    if var.causality.as_str().starts_with('o') {
-                        "n"
-                    } else {
-                        ""
-                    },
-                    var.causality.as_str()
-                ),
-            );
+    guarded(c, func, |inst| {
+        if nvr == 0 {
+            return Fmi2Status::OK;
         }
-        if stepping && !var.settable_while_stepping() {
-            return fail(
-                inst,
-                func,
-                format!(
-                    "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (or after fmi2Reset); while stepping only inputs and vehicle.speed (tunable) can be set",
-                    var.name
-                ),
-            );
+        if let Err(s) = non_null(inst, func, vr, nvr, value) {
+            return s;
         }
-        if let Err(e) = vars::check(var, value) {
-            return fail(inst, func, e);
+        for k in 0..nvr {
+            if let Err(s) = check_settable(inst, func, *vr.add(k), to_value(k), ty) {
+                return s;
+            }
         }
-        chosen.push((var.clone(), value));
+        for k in 0..nvr {
+            let (r, value) = (*vr.add(k), to_value(k));
+            let Some(var) = inst.table.get(r) else {
+                return fail(
+                    inst,
+                    func,
+                    format!(
+                        "internal error: value reference {r} was checked but is not in the table"
+                    ),
+                );
+            };
+            if let Err(e) = vars::set(&inst.table, &mut inst.model, var, value) {
+                return fail(inst, func, e);
+            }
+            inst.log
+                .event(|| format!("{}: {} = {value:?}", func.c_name(), var.name));
+        }
+        Fmi2Status::OK
+    })
+}
+
+/// May `value` be set to the variable with reference `r` now? (Logs why not.)
+fn check_settable(
+    inst: &Instance,
+    func: Func,
+    r: fmi2ValueReference,
+    value: Value,
+    ty: &str,
+) -> Result<(), Fmi2Status> {
+    let var = lookup(&inst.table, &inst.log, func, r, ty)?;
+    if !var.settable_before_init() {
+        return Err(fail(
+            inst,
+            func,
+            format!(
+                "{} (value reference {r}) is a{} {} and cannot be set",
+                var.name,
+                if var.causality.as_str().starts_with('o') {
+                    "n"
+                } else {
+                    ""
+                },
+                var.causality.as_str()
+            ),
+        ));
     }
-    for (var, value) in chosen {
-        if let Err(e) = vars::set(&inst.table, &mut inst.model, &var, value) {
-            return fail(inst, func, e);
-        }
-        inst.log
-            .event(|| format!("{}: {} = {value:?}", func.c_name(), var.name));
+    if inst.state == State::StepComplete && !var.settable_while_stepping() {
+        return Err(fail(
+            inst,
+            func,
+            format!(
+                "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (or after fmi2Reset); while stepping only inputs and vehicle.speed (tunable) can be set",
+                var.name
+            ),
+        ));
     }
-    Fmi2Status::OK
+    vars::check(var, value).map_err(|e| fail(inst, func, e))
 }
 
 #[no_mangle]
@@ -637,20 +660,8 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> Fmi2Status {
-    const F: Func = Func::SetReal;
-    guarded(c, F, |inst| {
-        if nvr == 0 {
-            return Fmi2Status::OK;
-        }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
-            .iter()
-            .map(|x| Value::Real(*x))
-            .collect();
-        set_values(inst, F, vrs, &values, "Real")
+    set_values(c, Func::SetReal, vr, nvr, value, "Real", |k| {
+        Value::Real(*value.add(k))
     })
 }
 
@@ -661,20 +672,8 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> Fmi2Status {
-    const F: Func = Func::SetInteger;
-    guarded(c, F, |inst| {
-        if nvr == 0 {
-            return Fmi2Status::OK;
-        }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
-            .iter()
-            .map(|x| Value::Integer(*x))
-            .collect();
-        set_values(inst, F, vrs, &values, "Integer")
+    set_values(c, Func::SetInteger, vr, nvr, value, "Integer", |k| {
+        Value::Integer(*value.add(k))
     })
 }
 
@@ -685,20 +684,8 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> Fmi2Status {
-    const F: Func = Func::SetBoolean;
-    guarded(c, F, |inst| {
-        if nvr == 0 {
-            return Fmi2Status::OK;
-        }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
-            .iter()
-            .map(|x| Value::Boolean(*x != FMI2_FALSE))
-            .collect();
-        set_values(inst, F, vrs, &values, "Boolean")
+    set_values(c, Func::SetBoolean, vr, nvr, value, "Boolean", |k| {
+        Value::Boolean(*value.add(k) != FMI2_FALSE)
     })
 }
 
@@ -714,11 +701,10 @@ pub unsafe extern "C" fn fmi2SetString(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        match lookup(&inst.table, &inst.log, F, vrs[0], "String") {
+        if let Err(s) = non_null(inst, F, vr, nvr, value) {
+            return s;
+        }
+        match lookup(&inst.table, &inst.log, F, *vr, "String") {
             Ok(_) => Fmi2Status::OK,
             Err(s) => s,
         }
