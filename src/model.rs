@@ -614,6 +614,13 @@ impl Model {
         }
     }
 
+    /// Would [`Model::restore`] accept `snap`? The very same checks, run on a scratch model
+    /// (so an engine is built for the snapshot's parameters and given its state); the model
+    /// of the caller is not touched. For snapshots from outside (deserialised bytes).
+    pub fn check_snapshot(snap: &ModelSnapshot) -> Result<()> {
+        Model::new(snap.params.clone()).restore(snap)
+    }
+
     /// Put the model back to `snap` (rebuilding the engine if it was built for other
     /// parameters). The snapshot must be for the same number of sleepers.
     pub fn restore(&mut self, snap: &ModelSnapshot) -> Result<()> {

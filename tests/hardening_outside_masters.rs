@@ -19,6 +19,131 @@ use tracksettle::fmi2::resources::{dir_to_uri, resource_dir};
 use tracksettle::fmi2::snapshot;
 
 // ----------------------------------------------------------------------------------------
+// Refused calls change nothing
+// ----------------------------------------------------------------------------------------
+
+fn set_debug_logging(f: &Fmu, on: bool, categories: &[&str]) -> Fmi2Status {
+    let names: Vec<_> = categories.iter().map(|c| cstr(c)).collect();
+    let ptrs: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
+    unsafe { fmi2SetDebugLogging(f.c, on as fmi2Boolean, ptrs.len(), ptrs.as_ptr()) }
+}
+
+/// Debug messages (category logEvents) logged so far.
+fn events(f: &Fmu) -> usize {
+    let logs = f.logs.0.lock().unwrap();
+    logs.iter().filter(|(_, c, _)| c == "logEvents").count()
+}
+
+#[test]
+fn a_refused_set_debug_logging_changes_nothing() {
+    let f = Fmu::small("debug-refused");
+    // Logging is off (fmi2Instantiate with loggingOn = false): an unknown category is
+    // refused and must not switch it on.
+    assert_eq!(
+        set_debug_logging(&f, true, &["logEvents", "noSuchCategory"]),
+        Fmi2Status::Error
+    );
+    assert!(f.logged(&["fmi2SetDebugLogging", "noSuchCategory"]));
+    assert_eq!(f.set_real("vehicle.speed", 30.0), Fmi2Status::OK);
+    assert_eq!(events(&f), 0, "{:?}", f.messages());
+    // Logging on: a refused call switching it off leaves it on.
+    assert_eq!(set_debug_logging(&f, true, &[]), Fmi2Status::OK);
+    assert_eq!(
+        set_debug_logging(&f, false, &["logAll", "noSuchCategory"]),
+        Fmi2Status::Error
+    );
+    f.clear();
+    assert_eq!(f.set_real("vehicle.speed", 31.0), Fmi2Status::OK);
+    assert_eq!(events(&f), 1, "{:?}", f.messages());
+}
+
+#[test]
+fn after_a_failed_cross_check_what_was_set_reads_back() {
+    let f = Fmu::small("cross-readback");
+    assert_eq!(f.setup(0.0), Fmi2Status::OK);
+    assert_eq!(f.enter(), Fmi2Status::OK);
+    // In range on its own, but too light to carry the bogie (a cross-check).
+    assert_eq!(f.set_real("vehicle.axleLoad", 1500.0), Fmi2Status::OK);
+    assert_eq!(f.set_real("vehicle.speed", 27.5), Fmi2Status::OK);
+    assert_eq!(f.set_real("cyclesPerPassage", 250.0), Fmi2Status::OK);
+    assert_eq!(f.exit(), Fmi2Status::Error);
+    assert_eq!(f.state(), State::InitializationMode);
+    // Parameters and inputs read back what was set ...
+    assert_eq!(f.real("vehicle.axleLoad"), 1500.0);
+    assert_eq!(f.real("vehicle.speed"), 27.5);
+    assert_eq!(f.real("cyclesPerPassage"), 250.0);
+    assert_eq!(f.real("sleeper[2].stiffness"), 90e6);
+    assert_eq!(f.integer("settlement.law"), 1);
+    // ... while a value that needs the engine is refused, saying why.
+    f.clear();
+    let vr = [f.vr("passageDuration")];
+    let mut v = [f64::NAN];
+    let st = unsafe { fmi2GetReal(f.c, vr.as_ptr(), 1, v.as_mut_ptr()) };
+    assert_eq!(st, Fmi2Status::Error);
+    assert!(
+        f.logged(&["fmi2GetReal", "passageDuration", "vehicle.axleLoad"]),
+        "{:?}",
+        f.messages()
+    );
+    assert_eq!(f.state(), State::InitializationMode);
+    // Corrected, the instance initializes.
+    assert_eq!(f.set_real("vehicle.axleLoad", 20_000.0), Fmi2Status::OK);
+    assert_eq!(f.exit(), Fmi2Status::OK, "{:?}", f.messages());
+    assert!(f.real("passageDuration") > 0.0);
+}
+
+#[test]
+fn a_state_set_fmu_state_would_refuse_is_refused_when_deserialised() {
+    let f = Fmu::small("deser-validate");
+    f.init();
+    let d = f.real("passageDuration");
+    assert_eq!(f.step(0.0, 0.5 * d), Fmi2Status::OK);
+    let s = f.get_state();
+    let bytes = f.serialize(s);
+    let good = snapshot::deserialize(&bytes, &f.guid).expect("own bytes decode");
+    let before = f.sleepers("settlement");
+    // Not running (so the parameter check at decoding is skipped) but with an engine state
+    // built for a NaN time step, which no engine can be built for.
+    let mut data = good.clone();
+    data.model.running = false;
+    data.model.params.solver.time_step = f64::NAN;
+    let forged = snapshot::serialize(&data, &f.guid).unwrap();
+    f.clear();
+    let m = f
+        .deserialize(&forged)
+        .expect_err("a state no engine fits")
+        .join(" ");
+    assert!(
+        m.contains("fmi2DeSerializeFMUstate") && m.contains("refused") && m.contains("timeStep"),
+        "{m}"
+    );
+    // The instance is as it was and steps on.
+    assert_eq!(f.state(), State::StepComplete);
+    assert_bits_eq(&f.sleepers("settlement"), &before, "settlement");
+    assert_eq!(
+        f.step(0.5 * d, 0.5 * d),
+        Fmi2Status::OK,
+        "{:?}",
+        f.messages()
+    );
+    // An engine state for another mesh: refused at decoding too.
+    let mut data = good.clone();
+    if let Some(p) = &mut data.model.passage {
+        p.u.pop();
+    }
+    let forged = snapshot::serialize(&data, &f.guid).unwrap();
+    let m = f
+        .deserialize(&forged)
+        .expect_err("a state of another mesh")
+        .join(" ");
+    assert!(m.contains("refused") && m.contains("track DOFs"), "{m}");
+    // The true state still deserialises and restores.
+    let ok = f.deserialize(&bytes).unwrap();
+    assert_eq!(unsafe { fmi2SetFMUstate(f.c, ok) }, Fmi2Status::OK);
+    assert_eq!(f.state(), State::StepComplete);
+}
+
+// ----------------------------------------------------------------------------------------
 // Live instances
 // ----------------------------------------------------------------------------------------
 

@@ -30,7 +30,7 @@ use super::machine::{Func, State};
 use super::package::FmuConfig;
 use super::resources::{own_resources_dir, resource_dir};
 use super::snapshot::{self, FmuStateData};
-use super::vars::{self, Value, VarTable, VarType, Variable};
+use super::vars::{self, Causality, Value, VarTable, VarType, Variable};
 use crate::model::StepOutcome;
 
 /// The longest communication step, in passages (a guard against a master passing a step of,
@@ -165,14 +165,35 @@ fn lookup<'a>(
 }
 
 /// In InitializationMode the engine is built on demand so that outputs and calculated
-/// parameters can be read.
-fn prepare_for_get(inst: &mut Instance, func: Func) -> Result<(), Fmi2Status> {
+/// parameters can be read. When it cannot be built (a cross-check fails), the error is
+/// returned here and only the variables that need the engine are refused: what was set
+/// (parameters, inputs) still reads back.
+fn prepare_for_get(inst: &mut Instance) -> Option<crate::error::Error> {
     if inst.state == State::InitializationMode {
-        if let Err(e) = inst.model.prepare() {
-            return Err(fail(inst, func, e));
-        }
+        inst.model.prepare().err()
+    } else {
+        None
     }
-    Ok(())
+}
+
+/// `var` cannot be read because the engine could not be built (`why`)?
+fn unreadable(
+    inst: &Instance,
+    func: Func,
+    var: &Variable,
+    why: Option<&crate::error::Error>,
+) -> Option<Fmi2Status> {
+    let e = why?;
+    matches!(var.causality, Causality::Output | Causality::CalculatedParameter).then(|| {
+        fail(
+            inst,
+            func,
+            format!(
+                "{} cannot be computed: the model cannot be built from the parameters set ({e}); parameters and inputs read back as set",
+                var.name
+            ),
+        )
+    })
 }
 
 /// Refuse a NULL `vr[]` or `value[]`. The arrays are then read element by element as the
@@ -470,7 +491,8 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Fmi2Status {
 // ---------------------------------------------------------------------------------------
 
 /// The common part of fmi2GetReal/Integer/Boolean: check the arrays, bring the model up to
-/// date in InitializationMode, then check each value reference and write its value.
+/// date in InitializationMode ([`prepare_for_get`]), then check each value reference and
+/// write its value.
 unsafe fn get_values<T>(
     c: fmi2Component,
     func: Func,
@@ -487,14 +509,16 @@ unsafe fn get_values<T>(
         if let Err(s) = non_null(inst, func, vr, nvr, value as *const T) {
             return s;
         }
-        if let Err(s) = prepare_for_get(inst, func) {
-            return s;
-        }
+        let unbuilt = prepare_for_get(inst);
         for k in 0..nvr {
-            match lookup(&inst.table, &inst.log, func, *vr.add(k), ty) {
-                Ok(v) => *value.add(k) = read(inst, v.id),
+            let v = match lookup(&inst.table, &inst.log, func, *vr.add(k), ty) {
+                Ok(v) => v,
                 Err(s) => return s,
+            };
+            if let Some(s) = unreadable(inst, func, v, unbuilt.as_ref()) {
+                return s;
             }
+            *value.add(k) = read(inst, v.id);
         }
         Fmi2Status::OK
     })

@@ -52,9 +52,10 @@ impl Log {
     }
 
     /// `fmi2SetDebugLogging`: returns the unknown category names, if any.
+    /// A refused call (an unknown category) changes nothing.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
-        self.debug = on;
         if categories.is_empty() {
+            self.debug = on;
             self.enabled = [true; LOG_CATEGORIES.len()];
             return Ok(());
         }
@@ -71,6 +72,7 @@ impl Log {
                 known.join(", ")
             ));
         }
+        self.debug = on;
         for c in categories {
             let k = category_index(c).expect("checked");
             if c == "logAll" {

@@ -15,12 +15,14 @@
 //!
 //! Truncated, corrupted (checksum), other-version or other-FMU bytes are refused with a
 //! message that says which check failed; so is a payload that decodes to non-finite times,
-//! cycles or settlements, or (for a running model) to parameters outside their ranges.
+//! cycles or settlements, or (for a running model) to parameters outside their ranges, and
+//! so is any state that [`Model::restore`] (fmi2SetFMUstate) would refuse: deserialising
+//! runs that restore on a scratch model.
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
-use crate::model::ModelSnapshot;
+use crate::model::{Model, ModelSnapshot};
 use crate::Result;
 
 use super::machine::State;
@@ -136,6 +138,12 @@ pub fn deserialize(bytes: &[u8], guid: &str) -> Result<FmuStateData> {
         if let Err(e) = data.model.params.validate() {
             return Err(bad(format!("it holds an invalid parameter: {e}")));
         }
+    }
+    // Whatever fmi2SetFMUstate would refuse is refused now, by the same function, instead
+    // of an accepted state that later leaves the instance in Error (a non-running state
+    // skips the check above but may hold an engine state no engine can be built for).
+    if let Err(e) = Model::check_snapshot(&data.model) {
+        return Err(bad(format!("it cannot be restored: {e}")));
     }
     Ok(data)
 }
