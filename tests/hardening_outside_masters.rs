@@ -144,6 +144,123 @@ fn a_state_set_fmu_state_would_refuse_is_refused_when_deserialised() {
 }
 
 // ----------------------------------------------------------------------------------------
+// Resources
+// ----------------------------------------------------------------------------------------
+
+/// A resources directory of the small track (in a directory of its own), its config, and the
+/// path of its model.json.
+fn resources_dir(tag: &str) -> (PathBuf, FmuConfig, PathBuf) {
+    let (dir, config) = resources(tag, &default_small());
+    let file = dir.join(CONFIG_FILE);
+    (dir, config, file)
+}
+
+fn remove(dir: &Path) {
+    let _ = std::fs::remove_dir_all(dir.parent().unwrap());
+}
+
+/// fmi2Instantiate on `dir`: must be refused with a message holding all of `parts`.
+fn refused_instantiation(dir: &Path, config: &FmuConfig, parts: &[&str]) {
+    let table = config.table();
+    let guid = table.guid();
+    match Fmu::try_new(&dir_to_uri(dir), &guid, FMI2_COSIMULATION, table) {
+        Ok(_) => panic!("{}: instantiated", dir.display()),
+        Err(logs) => {
+            let logs = logs.0.lock().unwrap();
+            assert!(
+                logs.iter().any(|(_, _, m)| m.contains("fmi2Instantiate")
+                    && parts.iter().all(|p| m.contains(p))),
+                "{parts:?}: {logs:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_fifo_as_model_json_is_refused_without_opening_it() {
+    use std::io::Write;
+    use std::os::unix::fs::OpenOptionsExt;
+    let (dir, config, file) = resources_dir("fifo");
+    let json = std::fs::read(&file).unwrap();
+    std::fs::remove_file(&file).unwrap();
+    let c = cstr(file.to_str().unwrap());
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    // A writer that feeds the FIFO the real configuration once a reader opens it: an FMU
+    // that reads the FIFO would instantiate.
+    let path = file.clone();
+    let writer = std::thread::spawn(move || {
+        let mut w = std::fs::OpenOptions::new().write(true).open(&path).unwrap();
+        let _ = w.write_all(&json);
+    });
+    refused_instantiation(&dir, &config, &[CONFIG_FILE, "not a regular file"]);
+    // Release the writer (a non-blocking open for reading never waits).
+    let reader = std::fs::OpenOptions::new()
+        .read(true)
+        .custom_flags(libc::O_NONBLOCK)
+        .open(&file)
+        .unwrap();
+    writer.join().unwrap();
+    drop(reader);
+    remove(&dir);
+}
+
+#[test]
+fn a_device_or_an_oversized_model_json_is_refused() {
+    // A symlink to a device: /dev/null first (harmless to read), then /dev/zero (endless).
+    for device in ["/dev/null", "/dev/zero"] {
+        let (dir, config, file) = resources_dir("device");
+        std::fs::remove_file(&file).unwrap();
+        std::os::unix::fs::symlink(device, &file).unwrap();
+        refused_instantiation(&dir, &config, &[CONFIG_FILE, "not a regular file"]);
+        remove(&dir);
+    }
+    // A symlink to a regular file is followed.
+    let (dir, config, file) = resources_dir("link");
+    let real = dir.join("real.json");
+    std::fs::rename(&file, &real).unwrap();
+    std::os::unix::fs::symlink(&real, &file).unwrap();
+    let table = config.table();
+    let guid = table.guid();
+    assert!(Fmu::try_new(&dir_to_uri(&dir), &guid, FMI2_COSIMULATION, table).is_ok());
+    remove(&dir);
+    // A regular file over the cap (sparse: no disk space used) is refused before reading.
+    let (dir, config, file) = resources_dir("huge");
+    let f = std::fs::OpenOptions::new().write(true).open(&file).unwrap();
+    f.set_len(65 << 20).unwrap();
+    drop(f);
+    refused_instantiation(&dir, &config, &[CONFIG_FILE, "64 MiB"]);
+    remove(&dir);
+}
+
+#[test]
+fn query_and_fragment_in_a_resource_uri_are_refused() {
+    for loc in [
+        "file:///tmp/r?x=1",
+        "file:///tmp/r#frag",
+        "file:/tmp/r?",
+        "file://localhost/tmp/r#",
+    ] {
+        let e = resource_dir(loc).expect_err(loc).to_string();
+        assert!(
+            e.contains("fmuResourceLocation") && e.contains("query or fragment"),
+            "{loc}: {e}"
+        );
+    }
+    // Encoded, they are ordinary characters of the path.
+    assert_eq!(
+        resource_dir("file:///tmp/a%3Fb%23c").unwrap(),
+        PathBuf::from("/tmp/a?b#c")
+    );
+}
+
+#[test]
+fn a_plain_path_is_taken_literally() {
+    for p in ["/tmp/a%20b/resources", "/tmp/100%/r", "/tmp/x?y#z"] {
+        assert_eq!(resource_dir(p).unwrap(), PathBuf::from(p), "{p}");
+    }
+}
+
+// ----------------------------------------------------------------------------------------
 // Live instances
 // ----------------------------------------------------------------------------------------
 

@@ -22,12 +22,17 @@ use crate::track::Track;
 use crate::vehicle::{VehicleParams, VehiclePreset};
 use crate::Result;
 
+use super::resources::read_resource;
 use super::vars::VarTable;
 use super::xml::{self, DefaultExperiment};
 use super::MODEL_IDENTIFIER;
 
 /// Name of the configuration file inside `resources/`.
 pub const CONFIG_FILE: &str = "model.json";
+
+/// The largest `resources/model.json` read [bytes] (a packaged one is some kilobytes even
+/// for long tracks).
+pub const MAX_CONFIG_BYTES: u64 = 64 << 20;
 /// Version of the configuration format.
 pub const CONFIG_FORMAT: u32 = 1;
 /// Passages the DefaultExperiment runs.
@@ -77,7 +82,7 @@ impl FmuConfig {
     /// Read `dir/model.json`.
     pub fn load(dir: &Path) -> Result<Self> {
         let path = dir.join(CONFIG_FILE);
-        let text = std::fs::read_to_string(&path).map_err(|e| {
+        let text = read_resource(&path, MAX_CONFIG_BYTES).map_err(|e| {
             Error::input(
                 path.display(),
                 format!("cannot read the FMU's configuration: {e}"),

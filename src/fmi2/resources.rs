@@ -1,9 +1,16 @@
-//! The resource location a master passes to `fmi2Instantiate` (a URI), turned into a path.
+//! The resource location a master passes to `fmi2Instantiate` (a URI), turned into a path,
+//! and the reading of the files there.
 //!
-//! Accepted: `file:///abs/path`, `file://localhost/abs/path`, `file:/abs/path`, and a plain
-//! absolute path; percent-encoding (`%20`, …) is decoded; a trailing slash is optional.
+//! Accepted: `file:///abs/path`, `file://localhost/abs/path`, `file:/abs/path` (RFC 8089;
+//! percent-encoding, `%20` …, is decoded; a query `?…` or fragment `#…` is refused, since
+//! it names no file: a literal `?` or `#` in a directory name is `%3F` / `%23`), and a plain
+//! absolute path, taken literally (no decoding: `%` is an ordinary character of a file
+//! name). A trailing slash is optional.
 
-use std::path::PathBuf;
+use std::fs::File;
+use std::io::Read;
+use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
+use std::path::{Path, PathBuf};
 
 use crate::error::Error;
 use crate::Result;
@@ -12,7 +19,7 @@ use crate::Result;
 pub fn resource_dir(location: &str) -> Result<PathBuf> {
     let expected =
         "a file URI such as file:///path/to/resources (or file:/path, or an absolute path)";
-    let rest = if let Some(r) = location.strip_prefix("file://") {
+    let uri_path = if let Some(r) = location.strip_prefix("file://") {
         if let Some(r) = r.strip_prefix("localhost") {
             r
         } else if r.starts_with('/') {
@@ -27,25 +34,94 @@ pub fn resource_dir(location: &str) -> Result<PathBuf> {
     } else if let Some(r) = location.strip_prefix("file:") {
         r
     } else if location.starts_with('/') {
-        location
+        // A plain path, not a URI: nothing to decode.
+        return Ok(PathBuf::from(without_trailing_slashes(location)));
     } else {
         return Err(Error::invalid("fmuResourceLocation", location, expected));
     };
-    if !rest.starts_with('/') {
+    if !uri_path.starts_with('/') {
         return Err(Error::invalid("fmuResourceLocation", location, expected));
     }
-    let decoded = percent_decode(rest).ok_or_else(|| {
+    if uri_path.contains(['?', '#']) {
+        return Err(Error::invalid(
+            "fmuResourceLocation",
+            location,
+            format!("{expected} without a query or fragment (? and # in a directory name are %3F and %23)"),
+        ));
+    }
+    let decoded = percent_decode(uri_path).ok_or_else(|| {
         Error::invalid(
             "fmuResourceLocation",
             location,
             format!("{expected} with valid percent-encoding (%XX, UTF-8)"),
         )
     })?;
-    let mut path = decoded.as_str();
+    Ok(PathBuf::from(without_trailing_slashes(&decoded)))
+}
+
+fn without_trailing_slashes(mut path: &str) -> &str {
     while path.len() > 1 && path.ends_with('/') {
         path = &path[..path.len() - 1];
     }
-    Ok(PathBuf::from(path))
+    path
+}
+
+/// What a file that is not a regular one is, for messages.
+fn kind(t: std::fs::FileType) -> &'static str {
+    if t.is_dir() {
+        "a directory"
+    } else if t.is_fifo() {
+        "a FIFO"
+    } else if t.is_char_device() || t.is_block_device() {
+        "a device"
+    } else if t.is_socket() {
+        "a socket"
+    } else {
+        "not a plain file"
+    }
+}
+
+/// The text of the resource file `path`: only a regular file (a symlink is followed only to
+/// one) of at most `cap` bytes. A FIFO is never opened (it could block fmi2Instantiate
+/// forever), a device never read (/dev/zero never ends); the open is non-blocking and the
+/// type checked again on the open file, in case the path changed in between.
+pub fn read_resource(path: &Path, cap: u64) -> std::result::Result<String, String> {
+    let refuse = |t| {
+        format!(
+            "not a regular file ({}); the FMU reads only regular files",
+            kind(t)
+        )
+    };
+    let too_big = |n: u64| {
+        format!(
+            "{n} bytes is larger than the {} MiB the FMU reads",
+            cap >> 20
+        )
+    };
+    let meta = std::fs::metadata(path).map_err(|e| e.to_string())?;
+    if !meta.is_file() {
+        return Err(refuse(meta.file_type()));
+    }
+    let file = File::options()
+        .read(true)
+        .custom_flags(libc::O_NONBLOCK)
+        .open(path)
+        .map_err(|e| e.to_string())?;
+    let meta = file.metadata().map_err(|e| e.to_string())?;
+    if !meta.is_file() {
+        return Err(refuse(meta.file_type()));
+    }
+    if meta.len() > cap {
+        return Err(too_big(meta.len()));
+    }
+    let mut bytes = Vec::new();
+    file.take(cap + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > cap {
+        return Err(too_big(bytes.len() as u64));
+    }
+    String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text: {e}"))
 }
 
 fn hex(b: u8) -> Option<u8> {
