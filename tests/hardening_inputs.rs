@@ -8,6 +8,7 @@
 mod fmi_common;
 
 use fmi_common::*;
+use tracksettle::error::Num;
 use tracksettle::fmi2::api::*;
 use tracksettle::fmi2::ffi::*;
 use tracksettle::fmi2::machine::State;
@@ -111,7 +112,8 @@ fn every_settable_variable_refuses_every_bad_value() {
                     f.clear();
                     let st = unsafe { fmi2SetReal(f.c, [var.vr].as_ptr(), 1, [x].as_ptr()) };
                     assert_eq!(st, Fmi2Status::Error, "{} = {x}", var.name);
-                    assert_refusal(&f, "fmi2SetReal", var, &format!("{x}"));
+                    // Messages print numbers through Num (1e308, not 309 digits).
+                    assert_refusal(&f, "fmi2SetReal", var, &Num(x).to_string());
                     assert_eq!(
                         f.real(&var.name).to_bits(),
                         before.to_bits(),
@@ -231,7 +233,7 @@ fn bad_step_sizes_and_communication_points() {
             f.logged(&[
                 "fmi2DoStep",
                 "communicationStepSize",
-                &format!("= {h} "),
+                &format!("= {} ", Num(h)),
                 "> 0"
             ]),
             "h = {h}: {:?}",
@@ -243,7 +245,7 @@ fn bad_step_sizes_and_communication_points() {
         f.clear();
         assert_eq!(f.step(t, d), Fmi2Status::Error, "t = {t}");
         assert!(
-            f.logged(&["currentCommunicationPoint", &format!("= {t} ")]),
+            f.logged(&["currentCommunicationPoint", &format!("= {} ", Num(t))]),
             "{:?}",
             f.messages()
         );

@@ -413,3 +413,62 @@ impl BeforeInit for Fmu {
         tracksettle::fmi2::vars::get_real(table, &inst.model, v.id)
     }
 }
+
+// ----------------------------------------------------------------------------------------
+// Numbers in messages
+// ----------------------------------------------------------------------------------------
+
+/// No message prints a number with a run of 20 or more digits.
+fn compact(f: &Fmu) {
+    for m in f.messages() {
+        let longest = m
+            .split(|c: char| !c.is_ascii_digit())
+            .map(str::len)
+            .max()
+            .unwrap_or(0);
+        assert!(longest < 20, "{} chars: {m}", m.len());
+    }
+}
+
+#[test]
+fn messages_print_huge_and_tiny_numbers_compactly() {
+    let f = Fmu::small("numbers");
+    f.clear();
+    assert_eq!(f.set_real("vehicle.speed", 1e308), Fmi2Status::Error);
+    assert!(f.logged(&["vehicle.speed = 1e308"]), "{:?}", f.messages());
+    assert_eq!(f.set_real("vehicle.axleLoad", -1e300), Fmi2Status::Error);
+    assert!(f.logged(&["-1e300"]), "{:?}", f.messages());
+    assert_eq!(f.set_real("vehicle.speed", 5e-324), Fmi2Status::Error);
+    assert!(f.logged(&["5e-324"]), "{:?}", f.messages());
+    unsafe {
+        assert_eq!(
+            fmi2SetupExperiment(f.c, 0, 0.0, 1e308, 1, 1e307),
+            Fmi2Status::Error
+        );
+    }
+    assert!(
+        f.logged(&["stopTime = 1e307", "startTime = 1e308"]),
+        "{:?}",
+        f.messages()
+    );
+    compact(&f);
+    f.init();
+    f.clear();
+    assert_eq!(f.step(0.0, 1e308), Fmi2Status::Error);
+    assert_eq!(f.step(1e300, 1.0), Fmi2Status::Error);
+    assert!(
+        f.logged(&["communicationStepSize = 1e308"]),
+        "{:?}",
+        f.messages()
+    );
+    assert!(
+        f.logged(&["currentCommunicationPoint = 1e300"]),
+        "{:?}",
+        f.messages()
+    );
+    compact(&f);
+    // Ordinary numbers print as before.
+    f.clear();
+    assert_eq!(f.set_real("cyclesPerPassage", -2.5), Fmi2Status::Error);
+    assert!(f.logged(&["cyclesPerPassage = -2.5"]), "{:?}", f.messages());
+}

@@ -31,6 +31,7 @@ use super::package::FmuConfig;
 use super::resources::{own_resources_dir, resource_dir};
 use super::snapshot::{self, FmuStateData};
 use super::vars::{self, Causality, Value, VarTable, VarType, Variable};
+use crate::error::Num;
 use crate::model::StepOutcome;
 
 /// The longest communication step, in passages (a guard against a master passing a step of,
@@ -412,7 +413,10 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
             return fail(
                 inst,
                 Func::SetupExperiment,
-                format!("startTime = {startTime} is out of range: expected a finite time [s]"),
+                format!(
+                    "startTime = {} is out of range: expected a finite time [s]",
+                    Num(startTime)
+                ),
             );
         }
         let stop = if stopTimeDefined != FMI2_FALSE {
@@ -420,7 +424,7 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
                 return fail(
                     inst,
                     Func::SetupExperiment,
-                    format!("stopTime = {stopTime} is out of range: expected a finite time >= startTime = {startTime} [s]"),
+                    format!("stopTime = {} is out of range: expected a finite time >= startTime = {} [s]", Num(stopTime), Num(startTime)),
                 );
             }
             Some(stopTime)
@@ -452,7 +456,7 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Fmi2Sta
             inst.last_successful_time = inst.start_time;
             inst.last_step_status = Fmi2Status::OK;
             let d = inst.model.passage_duration_if_built().unwrap_or(f64::NAN);
-            inst.log.event(|| format!("fmi2ExitInitializationMode: passageDuration = {d} s"));
+            inst.log.event(|| format!("fmi2ExitInitializationMode: passageDuration = {} s", Num(d)));
             Fmi2Status::OK
         }
         Err(e) => fail(inst, Func::ExitInitializationMode, format!("{e}; the instance stays in InitializationMode, correct the value and call again")),
@@ -805,7 +809,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         }
         let data = state_data(inst);
         inst.log
-            .event(|| format!("fmi2GetFMUstate at t = {}", data.time));
+            .event(|| format!("fmi2GetFMUstate at t = {}", Num(data.time)));
         store_state(inst, F, FMUstate, data)
     })
 }
@@ -831,7 +835,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
         inst.log.event(|| {
             format!(
                 "fmi2SetFMUstate: back to t = {} ({})",
-                data.time,
+                Num(data.time),
                 data.machine.name()
             )
         });
@@ -1030,7 +1034,8 @@ pub unsafe extern "C" fn fmi2DoStep(
                 inst,
                 F,
                 format!(
-                    "communicationStepSize = {h} is out of range: expected a finite number > 0 [s]"
+                    "communicationStepSize = {} is out of range: expected a finite number > 0 [s]",
+                    Num(h)
                 ),
             );
         }
@@ -1038,7 +1043,7 @@ pub unsafe extern "C" fn fmi2DoStep(
             return fail(
                 inst,
                 F,
-                format!("currentCommunicationPoint = {t} is out of range: expected the FMU's time {} [s]", inst.time),
+                format!("currentCommunicationPoint = {} is out of range: expected the FMU's time {} [s]", Num(t), Num(inst.time)),
             );
         }
         if let Some(d) = inst.model.passage_duration_if_built() {
@@ -1047,7 +1052,9 @@ pub unsafe extern "C" fn fmi2DoStep(
                     inst,
                     F,
                     format!(
-                        "communicationStepSize = {h} is out of range: expected at most {MAX_PASSAGES_PER_STEP:e} passages of {d} s per step (a step of {:e} passages would not return in reasonable time)",
+                        "communicationStepSize = {} is out of range: expected at most {MAX_PASSAGES_PER_STEP:e} passages of {} s per step (a step of {:e} passages would not return in reasonable time)",
+                        Num(h),
+                        Num(d),
                         h / d
                     ),
                 );
@@ -1059,7 +1066,7 @@ pub unsafe extern "C" fn fmi2DoStep(
                 return fail(
                     inst,
                     F,
-                    format!("currentCommunicationPoint + communicationStepSize = {} is out of range: expected at most stopTime = {stop} [s] (fmi2SetupExperiment)", t + h),
+                    format!("currentCommunicationPoint + communicationStepSize = {} is out of range: expected at most stopTime = {} [s] (fmi2SetupExperiment)", Num(t + h), Num(stop)),
                 );
             }
         }
@@ -1076,9 +1083,9 @@ pub unsafe extern "C" fn fmi2DoStep(
                         let s = inst.model.stats();
                         format!(
                             "fmi2DoStep: {done} passage(s) completed by t = {}; passages {}, cycles {}, settlement mean {:e} m, max {:e} m",
-                            inst.time,
+                            Num(inst.time),
                             inst.model.progress().passages,
-                            inst.model.progress().cycles,
+                            Num(inst.model.progress().cycles),
                             s.mean,
                             s.max
                         )
@@ -1109,7 +1116,8 @@ pub unsafe extern "C" fn fmi2DoStep(
                 inst.log.log(
                     Fmi2Status::Discard,
                     &format!(
-                        "fmi2DoStep: {message}. The step stopped at t = {time} (fmi2GetRealStatus(fmi2LastSuccessfulTime)); restore a state saved before the step with fmi2SetFMUstate and continue with a smaller cyclesPerPassage"
+                        "fmi2DoStep: {message}. The step stopped at t = {} (fmi2GetRealStatus(fmi2LastSuccessfulTime)); restore a state saved before the step with fmi2SetFMUstate and continue with a smaller cyclesPerPassage",
+                        Num(time)
                     ),
                 );
                 Fmi2Status::Discard
@@ -1120,7 +1128,7 @@ pub unsafe extern "C" fn fmi2DoStep(
                 fail(
                     inst,
                     F,
-                    format!("{e}; the model was rolled back to t = {} and the instance is in state Error (fmi2SetFMUstate or fmi2Reset)", inst.time),
+                    format!("{e}; the model was rolled back to t = {} and the instance is in state Error (fmi2SetFMUstate or fmi2Reset)", Num(inst.time)),
                 )
             }
         }

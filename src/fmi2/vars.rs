@@ -10,7 +10,7 @@
 
 use std::fmt::Write as _;
 
-use crate::error::Error;
+use crate::error::{Error, Num};
 use crate::model::{Model, ModelParams};
 use crate::settlement::LawKind;
 use crate::track::FeedbackMode;
@@ -1045,7 +1045,7 @@ pub fn check(var: &Variable, value: Value) -> Result<()> {
         Ok(())
     } else {
         let shown = match value {
-            Value::Real(x) => format!("{x}"),
+            Value::Real(x) => Num(x).to_string(),
             Value::Integer(i) => format!("{i}"),
             Value::Boolean(b) => format!("{b}"),
         };
