@@ -1,9 +1,6 @@
 //! What an adversarial outside master found: refused calls that changed something, resource
 //! files that are not files, pointers to freed instances, huge array lengths, and numbers
 //! printed with hundreds of digits.
-
-#![allow(unused_imports)]
-
 mod fmi_common;
 
 use std::ffi::c_char;
