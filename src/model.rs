@@ -41,7 +41,7 @@ use serde::{Deserialize, Serialize};
 use crate::dynamics::{
     Passage, PassageResult, PassageState, SleeperPeaks, SolverParams, WheelPeaks,
 };
-use crate::error::{ensure_non_negative, Error};
+use crate::error::{ensure_non_negative, Error, Num};
 use crate::settlement::{self, CycleLoad, LawKind, LawParams, SleeperState};
 use crate::track::Track;
 use crate::vehicle::VehicleParams;
@@ -421,7 +421,10 @@ impl Model {
             return Err(Error::invalid(
                 "communication point",
                 target,
-                format!("a finite time >= the model time {}", self.progress.time),
+                format!(
+                    "a finite time >= the model time {}",
+                    Num(self.progress.time)
+                ),
             ));
         }
         self.check_inputs()?;
@@ -549,8 +552,9 @@ impl Model {
             };
             if !increment.is_finite() {
                 return Err(Error::Numerical(format!(
-                    "sleeper[{}]: settlement increment {increment} over {dn} cycles is not finite",
-                    i + 1
+                    "sleeper[{}]: settlement increment {increment} over {} cycles is not finite",
+                    i + 1,
+                    Num(dn)
                 )));
             }
             self.progress.settlement[i] += increment;
@@ -582,7 +586,7 @@ impl Model {
                 "settlement law failed at {} sleeper(s) at the end of passage {} (cycles {}): {}",
                 failed.len(),
                 self.progress.passages,
-                self.progress.cycles,
+                Num(self.progress.cycles),
                 messages.join("; ")
             ));
         }

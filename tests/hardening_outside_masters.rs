@@ -469,3 +469,13 @@ fn messages_print_huge_and_tiny_numbers_compactly() {
     assert_eq!(f.set_real("cyclesPerPassage", -2.5), Fmi2Status::Error);
     assert!(f.logged(&["cyclesPerPassage = -2.5"]), "{:?}", f.messages());
 }
+
+#[test]
+fn the_model_prints_huge_times_compactly() {
+    // The model's own messages (here: a communication point behind the model time) use
+    // the same number format.
+    let mut m = tracksettle::model::Model::new(default_small());
+    m.initialize(1e300).unwrap();
+    let e = m.advance_to(0.0).unwrap_err().to_string();
+    assert!(e.contains("the model time 1e300"), "{} chars: {e}", e.len());
+}
