@@ -56,7 +56,7 @@ use serde::{Deserialize, Serialize};
 use crate::dynamics::{
     Passage, PassageResult, PassageState, SleeperPeaks, SolverParams, WheelPeaks,
 };
-use crate::error::{ensure_non_negative, Error};
+use crate::error::{ensure_non_negative, Error, Num};
 use crate::settlement::{self, CycleLoad, LawKind, LawParams, SleeperState};
 use crate::track::Track;
 use crate::vehicle::VehicleParams;
@@ -539,7 +539,10 @@ impl Model {
             return Err(Error::invalid(
                 "communication point",
                 target,
-                format!("a finite time >= the model time {}", self.progress.time),
+                format!(
+                    "a finite time >= the model time {}",
+                    Num(self.progress.time)
+                ),
             ));
         }
         self.check_inputs()?;
@@ -698,8 +701,9 @@ impl Model {
             };
             if !increment.is_finite() {
                 return Err(Error::Numerical(format!(
-                    "sleeper[{}]: settlement increment {increment} over {dn} cycles is not finite",
-                    i + 1
+                    "sleeper[{}]: settlement increment {increment} over {} cycles is not finite",
+                    i + 1,
+                    Num(dn)
                 )));
             }
             self.progress.settlement[i] += increment;
@@ -731,7 +735,7 @@ impl Model {
                 "settlement law failed at {} sleeper(s) at the end of passage {} (cycles {}): {}",
                 failed.len(),
                 self.progress.passages,
-                self.progress.cycles,
+                Num(self.progress.cycles),
                 messages.join("; ")
             ));
         }
@@ -761,6 +765,13 @@ impl Model {
             passage: self.engine_ref().map(|p| p.state()),
             running: self.running,
         }
+    }
+
+    /// Would [`Model::restore`] accept `snap`? The very same checks, run on a scratch model
+    /// (so an engine is built for the snapshot's parameters and given its state); the model
+    /// of the caller is not touched. For snapshots from outside (deserialised bytes).
+    pub fn check_snapshot(snap: &ModelSnapshot) -> Result<()> {
+        Model::new(snap.params.clone()).restore(snap)
     }
 
     /// Put the model back to `snap` (rebuilding the engine if it was built for other
