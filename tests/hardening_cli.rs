@@ -412,3 +412,99 @@ fn broken_fmus_and_what_they_refuse() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// A 4-sleeper FMU packaged into `d` (fast to run), and its path.
+fn small_fmu(d: &Path) -> String {
+    let track = write(
+        d,
+        "small.csv",
+        b"sleeper,stiffness\n1,9e7\n2,1e8\n3,1.1e8\n4,1e8\n",
+    );
+    let fmu = d.join("small.fmu").display().to_string();
+    let out = bin()
+        .args(["package", "--track", &track, "-o", &fmu])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "the packager: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    fmu
+}
+
+fn as_refs(v: &[String]) -> Vec<&str> {
+    v.iter().map(String::as_str).collect()
+}
+
+/// Run and expect success; returns stdout.
+fn succeeds(args: &[&str]) -> String {
+    let out = bin().args(args).output().expect("run tracksettle");
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn resume_refuses_a_damaged_checkpoint() {
+    let d = tmp("ckpt");
+    let fmu = small_fmu(&d);
+    let cfg = write(
+        &d,
+        "ok.toml",
+        CONFIG
+            .replace("cycles = 1000\n", "cycles = 100000\n")
+            .as_bytes(),
+    );
+    let out = d.join("out").display().to_string();
+    let run = |extra: &[&str]| {
+        let mut a = vec![
+            "run",
+            cfg.as_str(),
+            "--fmu",
+            fmu.as_str(),
+            "--out",
+            out.as_str(),
+            "-q",
+        ];
+        a.extend_from_slice(extra);
+        a.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    succeeds(&as_refs(&run(&["--stop-after-steps", "3"])));
+    let ckpt = d.join("out").join("checkpoint.bin");
+    let good = std::fs::read(&ckpt).unwrap();
+    // Where the FMU's own (checksummed) state lies: flips outside it were accepted.
+    let state = good
+        .windows(8)
+        .position(|w| w == b"TRKSTATE")
+        .expect("the FMU state in the checkpoint");
+    let ckpt_s = ckpt.display().to_string();
+    let resume = run(&["--resume"]);
+    for at in [
+        0,
+        9,
+        20,
+        state / 2,
+        state - 1,
+        good.len() - 40,
+        good.len() - 1,
+    ] {
+        let mut b = good.clone();
+        b[at] ^= 0x10;
+        std::fs::write(&ckpt, &b).unwrap();
+        fails(&as_refs(&resume), &[&ckpt_s, "corrupt"]);
+    }
+    let mut b = good.clone();
+    b.extend_from_slice(b"trailing junk");
+    std::fs::write(&ckpt, &b).unwrap();
+    fails(&as_refs(&resume), &[&ckpt_s, "corrupt"]);
+    std::fs::write(&ckpt, &good[..good.len() - 7]).unwrap();
+    fails(&as_refs(&resume), &[&ckpt_s, "truncated"]);
+    // Nothing was written into history.csv from a refused checkpoint; the intact one resumes.
+    std::fs::write(&ckpt, &good).unwrap();
+    succeeds(&as_refs(&resume));
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -270,3 +270,62 @@ fn resume_refuses_a_checkpoint_of_another_configuration() {
             .complete
     );
 }
+
+/// Every single-bit flip (over a sample of positions spread across the whole file: header,
+/// rows, schedule, stepper state, trailer), trailing bytes and a truncation are refused on
+/// resume with one line naming the file and saying it is corrupt or truncated.
+#[test]
+fn resume_refuses_a_corrupted_padded_or_truncated_checkpoint() {
+    let dir = tmpdir("corrupt");
+    let cfg = config("kind = \"fixed\"\ndeltaN = 1000", 30_000, "");
+    let mut o = opts(&dir);
+    o.stop_after_steps = Some(4);
+    run_loop(&mut MockStepper::example(3), &cfg, &meta(), &o).unwrap();
+    let out = OutDir::create(&dir).unwrap();
+    let path = out.checkpoint();
+    let good = std::fs::read(&path).unwrap();
+    out.read_checkpoint().expect("the intact checkpoint reads");
+    let refused = |bytes: &[u8], what: &str| {
+        std::fs::write(&path, bytes).unwrap();
+        let e = out
+            .read_checkpoint()
+            .expect_err(&format!("{what}: accepted"))
+            .to_string();
+        assert!(!e.contains('\n'), "{what}: {e}");
+        assert!(e.contains(&path.display().to_string()), "{what}: {e}");
+        assert!(
+            e.contains("corrupt") || e.contains("truncated"),
+            "{what}: {e}"
+        );
+    };
+    let step = (good.len() / 61).max(1);
+    let positions: Vec<usize> = (0..good.len())
+        .step_by(step)
+        .chain([good.len() - 1])
+        .collect();
+    for &at in &positions {
+        for bit in 0..8 {
+            let mut b = good.clone();
+            b[at] ^= 1 << bit;
+            refused(&b, &format!("bit {bit} of byte {at}/{}", good.len()));
+        }
+    }
+    for junk in [&b"\0"[..], b"junk", &[0u8; 64]] {
+        let mut b = good.clone();
+        b.extend_from_slice(junk);
+        refused(&b, &format!("{} trailing bytes", junk.len()));
+    }
+    for cut in [1, 4, good.len() / 2, good.len() - 1] {
+        refused(&good[..good.len() - cut], &format!("{cut} bytes cut"));
+    }
+    refused(b"", "an empty file");
+    // The intact one still continues the run.
+    std::fs::write(&path, &good).unwrap();
+    let mut o = opts(&dir);
+    o.resume = true;
+    assert!(
+        run_loop(&mut MockStepper::example(3), &cfg, &meta(), &o)
+            .unwrap()
+            .complete
+    );
+}

@@ -10,7 +10,16 @@
 //! * `summary.json`: final figures, the configuration, the FMU's GUID, wall time;
 //!   `"complete": false` until the run has reached its cycles.
 //! * `checkpoint.bin`: the serialized FMU state with the schedule's state and the rows so
-//!   far, for `tracksettle run --resume`.
+//!   far, for `tracksettle run --resume`. Framed so that any damage is refused, not
+//!   resumed from (the FMU state inside has its own checksum; the rest had none):
+//!
+//!   ```text
+//!   offset  size  field
+//!        0     8  magic "TRKCKPT\n"
+//!        8     8  payload length n in bytes (u64 LE)
+//!       16     n  payload: postcard encoding of Checkpoint
+//!     16+n     4  CRC-32 (IEEE) of bytes 0 .. 16+n (u32 LE)
+//!   ```
 //!
 //! Force peaks in a row at N come from the last passage, which ran on the track as it was
 //! before that passage's ΔN cycles were applied.
@@ -264,7 +273,55 @@ pub struct Checkpoint {
     pub stepper_state: Vec<u8>,
 }
 
-pub const CHECKPOINT_VERSION: u32 = 2;
+/// 3: the framed file (magic, length, CRC-32 over the whole file).
+pub const CHECKPOINT_VERSION: u32 = 3;
+
+const CHECKPOINT_MAGIC: &[u8; 8] = b"TRKCKPT\n";
+/// Magic and payload length.
+const CHECKPOINT_HEAD: usize = 16;
+const CHECKPOINT_CRC: usize = 4;
+
+/// `checkpoint.bin`'s bytes for `c` (layout in the module doc).
+fn frame_checkpoint(c: &Checkpoint) -> Result<Vec<u8>> {
+    let payload = postcard::to_allocvec(c).map_err(|e| Error::Fmu(format!("checkpoint: {e}")))?;
+    let mut b = Vec::with_capacity(CHECKPOINT_HEAD + payload.len() + CHECKPOINT_CRC);
+    b.extend_from_slice(CHECKPOINT_MAGIC);
+    b.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    b.extend_from_slice(&payload);
+    let crc = crc32fast::hash(&b);
+    b.extend_from_slice(&crc.to_le_bytes());
+    Ok(b)
+}
+
+/// The payload of `checkpoint.bin`'s bytes, or why they are not a whole, intact checkpoint.
+fn unframe_checkpoint(b: &[u8]) -> std::result::Result<&[u8], String> {
+    if b.len() < CHECKPOINT_HEAD + CHECKPOINT_CRC {
+        return Err(format!(
+            "truncated: {} bytes, shorter than the {}-byte frame",
+            b.len(),
+            CHECKPOINT_HEAD + CHECKPOINT_CRC
+        ));
+    }
+    if &b[..8] != CHECKPOINT_MAGIC {
+        return Err("corrupt: it does not start with \"TRKCKPT\" (not a checkpoint, or one of an older tracksettle)".into());
+    }
+    let mut len = [0u8; 8];
+    len.copy_from_slice(&b[8..16]);
+    let len = u64::from_le_bytes(len);
+    let have = (b.len() - CHECKPOINT_HEAD - CHECKPOINT_CRC) as u64;
+    if len != have {
+        return Err(format!(
+            "corrupt or truncated: the header announces {len} payload bytes, the file holds {have}"
+        ));
+    }
+    let (body, crc) = b.split_at(b.len() - CHECKPOINT_CRC);
+    let mut want = [0u8; 4];
+    want.copy_from_slice(crc);
+    if crc32fast::hash(body) != u32::from_le_bytes(want) {
+        return Err("corrupt: CRC-32 mismatch".into());
+    }
+    Ok(&body[CHECKPOINT_HEAD..])
+}
 
 /// The output directory's file names.
 #[derive(Debug, Clone)]
@@ -304,19 +361,27 @@ impl OutDir {
         atomic_write(&self.summary(), text.as_bytes())
     }
     pub fn write_checkpoint(&self, c: &Checkpoint) -> Result<()> {
-        let bytes = postcard::to_allocvec(c).map_err(|e| Error::Fmu(format!("checkpoint: {e}")))?;
-        atomic_write(&self.checkpoint(), &bytes)
+        atomic_write(&self.checkpoint(), &frame_checkpoint(c)?)
     }
     pub fn read_checkpoint(&self) -> Result<Checkpoint> {
         let p = self.checkpoint();
         let bytes = std::fs::read(&p)
             .map_err(|e| Error::input(p.display(), format!("cannot read the checkpoint: {e}")))?;
-        let c: Checkpoint = postcard::from_bytes(&bytes).map_err(|e| {
+        let refuse = |why: String| {
             Error::input(
                 p.display(),
-                format!("not a checkpoint of this version: {e}"),
+                format!("{why}; refusing to resume (start afresh without --resume)"),
             )
-        })?;
+        };
+        let payload = unframe_checkpoint(&bytes).map_err(refuse)?;
+        let (c, rest): (Checkpoint, &[u8]) = postcard::take_from_bytes(payload)
+            .map_err(|e| refuse(format!("corrupt: the payload does not decode ({e})")))?;
+        if !rest.is_empty() {
+            return Err(refuse(format!(
+                "corrupt: {} bytes left over after the payload",
+                rest.len()
+            )));
+        }
         if c.version != CHECKPOINT_VERSION {
             return Err(Error::input(
                 p.display(),
