@@ -508,3 +508,28 @@ fn resume_refuses_a_damaged_checkpoint() {
     succeeds(&as_refs(&resume));
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn run_names_with_control_characters_are_refused() {
+    let d = tmp("name");
+    let fmu = small_fmu(&d);
+    let out = d.join("out").display().to_string();
+    for (tag, escaped) in [
+        ("nul", "\\u0000"),
+        ("newline", "\\n"),
+        ("escape", "\\u001b[2J"),
+    ] {
+        let cfg = write(
+            &d,
+            &format!("{tag}.toml"),
+            CONFIG
+                .replace("name = \"cli\"", &format!("name = \"a{escaped}b\""))
+                .as_bytes(),
+        );
+        fails(
+            &["run", &cfg, "--fmu", &fmu, "--out", &out, "-q"],
+            &["name", "control character"],
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

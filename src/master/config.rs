@@ -593,12 +593,18 @@ impl Config {
         }
         if cfg.name.is_none() {
             cfg.name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
+            if let Some(n) = &cfg.name {
+                check_name("name (the file name)", n)?;
+            }
         }
         Ok(cfg)
     }
 
     /// Physical and numerical ranges; errors name the key.
     pub fn validate(&self) -> Result<()> {
+        if let Some(n) = &self.name {
+            check_name("name", n)?;
+        }
         whole("cycles", self.cycles, 1.0)?;
         if let Some(m) = self.max_settlement {
             range("maxSettlement", m, 1e-6, 1.0)?;
@@ -693,6 +699,23 @@ impl Config {
             v.push(self.cycles);
         }
         v
+    }
+}
+
+/// A run name becomes the FMU's instance name (a C string, FMI 2.0.4 §2.1.5
+/// `fmi2Instantiate`), log lines and a directory name: control characters (NUL among them,
+/// which a C string cannot hold) are refused.
+pub fn check_name(key: &str, name: &str) -> Result<()> {
+    match name.chars().find(|c| c.is_control()) {
+        Some(c) => Err(Error::invalid(
+            key,
+            format!("{name:?}"),
+            format!(
+                "a name without control characters (it holds U+{:04X})",
+                u32::from(c)
+            ),
+        )),
+        None => Ok(()),
     }
 }
 

@@ -120,6 +120,8 @@ impl FmuInfo {
 impl FmuStepper {
     /// Import the FMU at `path` and instantiate it for co-simulation (not yet initialised).
     pub fn instantiate(path: &Path, instance_name: &str) -> Result<FmuStepper> {
+        // The importer turns the name into a C string and panics on a NUL.
+        crate::master::config::check_name("instance name", instance_name)?;
         logger::install();
         let import: Fmi2Import = fmi::import::from_path(path)
             .map_err(|e| Error::input(path.display(), format!("cannot import the FMU: {e}")))?;
