@@ -533,3 +533,74 @@ fn run_names_with_control_characters_are_refused() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn negative_law_numbers_are_values_with_or_without_equals() {
+    for args in [
+        &["native-run", "--law", "-1"][..],
+        &["native-run", "--law=-1"],
+        &[
+            "package",
+            "--law",
+            "-1",
+            "--model-description-only",
+            "-o",
+            "/nonexistent/md.xml",
+        ],
+    ] {
+        fails(args, &["-1", "law"]);
+    }
+}
+
+/// A case directory with one valid configuration, for `study`.
+fn study_case(d: &Path) -> String {
+    let case = d.join("mini");
+    std::fs::create_dir_all(&case).unwrap();
+    std::fs::write(case.join("a.toml"), CONFIG).unwrap();
+    d.display().to_string()
+}
+
+#[test]
+fn study_threads_must_be_at_least_one() {
+    let d = tmp("threads");
+    let configs = study_case(&d);
+    let out = d.join("out").display().to_string();
+    fails(
+        &[
+            "study",
+            "mini",
+            "--configs",
+            &configs,
+            "--out",
+            &out,
+            "--threads",
+            "0",
+            "-q",
+            "--report-only",
+        ],
+        &["--threads", "0", ">= 1"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn study_report_only_without_runs_fails() {
+    let d = tmp("report");
+    let configs = study_case(&d);
+    let out = d.join("empty").display().to_string();
+    std::fs::create_dir_all(&out).unwrap();
+    fails(
+        &[
+            "study",
+            "mini",
+            "--configs",
+            &configs,
+            "--out",
+            &out,
+            "-q",
+            "--report-only",
+        ],
+        &[&out, "summary.json", "no finished run"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -22,7 +22,8 @@ pub struct ModelSource {
     #[arg(long, default_value = "class91")]
     pub vehicle: String,
     /// Default settlement law (settlement.law start value), 0..5.
-    #[arg(long, default_value_t = 4)]
+    // A negative number is this option's value (`--law -1` as `--law=-1`), refused in range.
+    #[arg(long, default_value_t = 4, allow_negative_numbers = true)]
     pub law: i64,
     /// Default track.irregularityScale.
     #[arg(long)]

@@ -44,7 +44,7 @@ pub struct StudyArgs {
     /// Output directory. Default: out/study-<case>.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Worker threads, one FMU instance each.
+    /// Worker threads, one FMU instance each (>= 1).
     #[arg(long, default_value_t = 2)]
     pub threads: usize,
     /// Override every configuration's total cycles (quick looks).
@@ -140,7 +140,7 @@ pub fn study(a: StudyArgs) -> tracksettle::Result<()> {
         configs: a.configs.join(&a.case),
         fmu: a.fmu,
         out: out.clone(),
-        threads: a.threads.max(1),
+        threads: a.threads,
         cycles: a.cycles,
         packager: packager(),
         quiet: a.quiet,

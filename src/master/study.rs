@@ -103,6 +103,13 @@ pub fn at_n(h: &[HistoryRow], n: f64, f: impl Fn(&HistoryRow) -> f64) -> Option<
 }
 
 pub fn run_study(o: &StudyOptions) -> Result<StudyReport> {
+    if o.threads == 0 {
+        return Err(Error::invalid(
+            "--threads",
+            0,
+            "an integer >= 1 (worker threads, one FMU instance each)",
+        ));
+    }
     let mut cfgs = case_configs(&o.configs)?;
     if let Some(c) = o.cycles {
         for (p, cfg) in &mut cfgs {
@@ -214,6 +221,15 @@ fn report(o: &StudyOptions, cfgs: &[(PathBuf, Config)]) -> Result<StudyReport> {
             }
             None => failures.push(format!("{stem}: no summary.json in {}", dir.display())),
         }
+    }
+    if runs.is_empty() {
+        return Err(Error::input(
+            o.out.display(),
+            format!(
+                "no finished run to report on (no <run>/summary.json for any of the {} configurations): run the study without --report-only first",
+                cfgs.len()
+            ),
+        ));
     }
     figures(&o.out, &o.case, &runs)?;
     let mut table = comparison(&o.case, &runs, &failures, f64::NAN, o.threads);
