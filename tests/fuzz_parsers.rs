@@ -366,3 +366,26 @@ fn the_valid_inputs_are_accepted() {
     assert_eq!(p.values.len(), 3);
     assert!(FmuConfig::from_json(&model_json(), "model.json").is_ok());
 }
+
+#[test]
+fn profiles_read_alike_with_a_bom_or_any_line_ending_and_refuse_extra_fields() {
+    let lf = "# profile\nx,irregularity\n0,0\n0.5,1e-3\n1,0\n";
+    let reference = Irregularity::from_csv_text(lf, "p.csv").unwrap();
+    for text in [
+        format!("\u{feff}{lf}"),
+        lf.replace('\n', "\r\n"),
+        lf.replace('\n', "\r"),
+    ] {
+        let p = Irregularity::from_csv_text(&text, "p.csv").unwrap();
+        assert_eq!(p.values, reference.values, "{text:?}");
+        assert_eq!((p.x0, p.spacing), (reference.x0, reference.spacing));
+    }
+    let e = Irregularity::from_csv_text("x,irregularity\r0,0\r0.5,1e-3,7\r1,0\r", "p.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("line 3") && e.contains("expected 2"), "{e}");
+    let e = Irregularity::from_csv_text("x,irregularity,z\n0,0,0\n1,0,0\n", "p.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("line 1") && e.contains("x,irregularity"), "{e}");
+}

@@ -604,3 +604,98 @@ fn study_report_only_without_runs_fails() {
     );
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// The `sleeper[i].stiffness` start values the packager writes for a track file (through
+/// `package --model-description-only`, which parses the file exactly as the FMU build does).
+fn packaged_stiffness(d: &Path, track: &str) -> Vec<String> {
+    let md = d.join("md.xml");
+    let _ = std::fs::remove_file(&md);
+    succeeds(&[
+        "package",
+        "--track",
+        track,
+        "--model-description-only",
+        "-o",
+        &md.display().to_string(),
+    ]);
+    let xml = std::fs::read_to_string(&md).unwrap();
+    xml.split("name=\"sleeper[")
+        .skip(1)
+        .filter(|v| v.contains("].stiffness\""))
+        .map(|v| {
+            let s = &v[v.find("start=\"").unwrap() + 7..];
+            s[..s.find('"').unwrap()].to_string()
+        })
+        .collect()
+}
+
+#[test]
+fn track_files_with_a_bom_or_any_line_ending_read_alike() {
+    let d = tmp("eol");
+    let lf = "# comment\nsleeper,stiffness\n1,9e7\n2,1e8\n3,1.1e8\n";
+    let plain = write(&d, "lf.csv", lf.as_bytes());
+    let reference = packaged_stiffness(&d, &plain);
+    assert_eq!(reference.len(), 3);
+    let variants = [
+        ("bom", format!("\u{feff}{lf}")),
+        ("crlf", lf.replace('\n', "\r\n")),
+        ("cr", lf.replace('\n', "\r")),
+        ("bom-cr", format!("\u{feff}{}", lf.replace('\n', "\r"))),
+    ];
+    for (tag, text) in variants {
+        let p = write(&d, &format!("{tag}.csv"), text.as_bytes());
+        assert_eq!(packaged_stiffness(&d, &p), reference, "{tag}");
+    }
+    // A lone CR counts as a line break for the line numbers too.
+    let cr = write(&d, "cr-bad.csv", b"sleeper,stiffness\r1,9e7\r2,x\r");
+    fails(
+        &["passage", "--track", &cr],
+        &[&cr, "line 3", "not a number"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn track_files_with_extra_columns_or_fields_are_refused() {
+    let d = tmp("cols");
+    let header = write(
+        &d,
+        "header.csv",
+        b"sleeper,stiffness,note\n1,9e7,a\n2,1e8,b\n",
+    );
+    fails(
+        &["passage", "--track", &header],
+        &[&header, "line 1", "sleeper,stiffness"],
+    );
+    let field = write(
+        &d,
+        "field.csv",
+        b"sleeper,stiffness\n1,9e7\n2,1e8,5\n3,1e8\n",
+    );
+    fails(
+        &["passage", "--track", &field],
+        &[&field, "line 3", "3 fields", "expected 2"],
+    );
+    let trailing = write(&d, "trailing.csv", b"sleeper,stiffness\n1,9e7,\n2,1e8\n");
+    fails(
+        &["passage", "--track", &trailing],
+        &[&trailing, "line 2", "expected 2"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn track_files_beyond_the_sleeper_limit_stop_at_the_first_row_too_many() {
+    let d = tmp("limit");
+    let mut text = String::from("sleeper,stiffness\n");
+    for i in 1..=200_001 {
+        text.push_str(&format!("{i},1e8\n"));
+    }
+    let big = write(&d, "big.csv", text.as_bytes());
+    // Row 100001 is on line 100002: the parser stops there, not after reading 200001 rows.
+    fails(
+        &["passage", "--track", &big],
+        &[&big, "line 100002", "at most 100000"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -202,48 +202,37 @@ impl Irregularity {
     /// Read a profile CSV: optional `#` comment lines, a header `x,irregularity`, then rows
     /// `x [m], r [m]` (downwards positive) at equal spacing, increasing x.
     pub fn from_csv_text(text: &str, path: &str) -> Result<Self> {
-        let lines = super::csv_data_lines(
+        let mut rows = Vec::new();
+        super::csv_data_lines(
             text,
             path,
             ["x", "irregularity"],
             "expected header `x,irregularity`",
-        )?;
-        let mut rows = Vec::new();
-        for (ln, line) in lines.unwrap_or_default() {
-            let mut it = line.split(',');
-            let parse = |s: Option<&str>| -> Result<f64> {
-                let s = s.ok_or_else(|| {
-                    Error::input(path, format!("line {}: expected two columns", ln + 1))
-                })?;
-                let v: f64 = s.trim().parse().map_err(|_| {
-                    Error::input(
-                        path,
-                        format!("line {}: `{}` is not a number", ln + 1, s.trim()),
-                    )
-                })?;
-                if !v.is_finite() {
+            |line, [x, r]| {
+                let parse = |s: &str| -> Result<f64> {
+                    let v: f64 = s.parse().map_err(|_| {
+                        Error::input(path, format!("line {line}: `{s}` is not a number"))
+                    })?;
+                    if !v.is_finite() {
+                        return Err(Error::input(path, format!("line {line}: non-finite value")));
+                    }
+                    Ok(v)
+                };
+                let (x, r) = (parse(x)?, parse(r)?);
+                // A rail profile is millimetres; beyond a metre it is a unit mistake (and the
+                // interpolation could overflow).
+                if r.abs() > MAX_IRREGULARITY {
                     return Err(Error::input(
                         path,
-                        format!("line {}: non-finite value", ln + 1),
+                        format!(
+                            "line {line}: irregularity {r} m is out of range: expected |r| <= {MAX_IRREGULARITY} m"
+                        ),
                     ));
                 }
-                Ok(v)
-            };
-            let x = parse(it.next())?;
-            let r = parse(it.next())?;
-            // A rail profile is millimetres; beyond a metre it is a unit mistake (and the
-            // interpolation could overflow).
-            if r.abs() > MAX_IRREGULARITY {
-                return Err(Error::input(
-                    path,
-                    format!(
-                        "line {}: irregularity {r} m is out of range: expected |r| <= {MAX_IRREGULARITY} m",
-                        ln + 1
-                    ),
-                ));
-            }
-            rows.push((x, r));
-        }
+                rows.push((x, r));
+                Ok(())
+            },
+        )?;
         if rows.len() < 2 {
             return Err(Error::input(
                 path,

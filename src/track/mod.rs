@@ -222,11 +222,11 @@ impl Track {
                 "at least 2 measured sleepers",
             ));
         }
-        if self.stiffness.len() > 100_000 {
+        if self.stiffness.len() > MAX_SLEEPERS {
             return Err(Error::invalid(
                 "track.sleepers",
                 self.stiffness.len(),
-                "at most 100000 measured sleepers",
+                format!("at most {MAX_SLEEPERS} measured sleepers"),
             ));
         }
         for (i, &k) in self.stiffness.iter().enumerate() {
@@ -259,65 +259,61 @@ impl Track {
     }
 }
 
+/// Most measured sleepers a track may have ([`Track::validate`]); the stiffness parser stops
+/// at the first row beyond it instead of reading a huge file whole.
+pub const MAX_SLEEPERS: usize = 100_000;
+
 /// Parse a stiffness file: `#` comment lines, the header `sleeper,stiffness`, then rows
-/// `index (1-based, consecutive), stiffness [N/m]`.
+/// `index (1-based, consecutive), stiffness [N/m]`, at most [`MAX_SLEEPERS`] of them.
 pub fn parse_stiffness_csv(text: &str, path: &str) -> Result<Vec<f64>> {
-    let Some(lines) = csv_data_lines(
+    let mut k = Vec::new();
+    let found = csv_data_lines(
         text,
         path,
         ["sleeper", "stiffness"],
         "expected the header `sleeper,stiffness`",
-    )?
-    else {
+        |line, cols| {
+            if k.len() == MAX_SLEEPERS {
+                return Err(Error::input(
+                    path,
+                    format!(
+                        "line {line}: more than {MAX_SLEEPERS} sleepers: a track has at most {MAX_SLEEPERS} measured sleepers"
+                    ),
+                ));
+            }
+            let idx: usize = cols[0].parse().map_err(|_| {
+                Error::input(
+                    path,
+                    format!("line {line}: sleeper index `{}` is not an integer", cols[0]),
+                )
+            })?;
+            if idx != k.len() + 1 {
+                return Err(Error::input(
+                    path,
+                    format!(
+                        "line {line}: sleeper index {idx} out of order (expected {})",
+                        k.len() + 1
+                    ),
+                ));
+            }
+            let v: f64 = cols[1].parse().map_err(|_| {
+                Error::input(
+                    path,
+                    format!("line {line}: stiffness `{}` is not a number", cols[1]),
+                )
+            })?;
+            if !(v.is_finite() && v > 0.0) {
+                return Err(Error::input(
+                    path,
+                    format!("line {line}: stiffness {v} must be a finite number > 0 N/m"),
+                ));
+            }
+            k.push(v);
+            Ok(())
+        },
+    )?;
+    if !found {
         return Err(Error::input(path, "no `sleeper,stiffness` header found"));
-    };
-    let mut k = Vec::new();
-    for (ln, line) in lines {
-        let cols: Vec<_> = line.split(',').map(|s| s.trim()).collect();
-        if cols.len() < 2 {
-            return Err(Error::input(
-                path,
-                format!("line {}: expected `sleeper,stiffness`", ln + 1),
-            ));
-        }
-        let idx: usize = cols[0].parse().map_err(|_| {
-            Error::input(
-                path,
-                format!(
-                    "line {}: sleeper index `{}` is not an integer",
-                    ln + 1,
-                    cols[0]
-                ),
-            )
-        })?;
-        if idx != k.len() + 1 {
-            return Err(Error::input(
-                path,
-                format!(
-                    "line {}: sleeper index {} out of order (expected {})",
-                    ln + 1,
-                    idx,
-                    k.len() + 1
-                ),
-            ));
-        }
-        let v: f64 = cols[1].parse().map_err(|_| {
-            Error::input(
-                path,
-                format!("line {}: stiffness `{}` is not a number", ln + 1, cols[1]),
-            )
-        })?;
-        if !(v.is_finite() && v > 0.0) {
-            return Err(Error::input(
-                path,
-                format!(
-                    "line {}: stiffness {} must be a finite number > 0 N/m",
-                    ln + 1,
-                    v
-                ),
-            ));
-        }
-        k.push(v);
     }
     if k.len() < 2 {
         return Err(Error::input(path, "a track needs at least 2 sleepers"));
@@ -325,38 +321,74 @@ pub fn parse_stiffness_csv(text: &str, path: &str) -> Result<Vec<f64>> {
     Ok(k)
 }
 
-/// The data lines of a small CSV text (stiffness file, irregularity profile): blank and `#`
-/// comment lines are skipped; the first other line must be the header `columns`
-/// (case-insensitive, further columns allowed), else the error `line L: {header_error}`.
-/// Each data line comes trimmed, with its 0-based line index. `None`: no header line at all.
-fn csv_data_lines<'a>(
-    text: &'a str,
+/// The lines of a text file from any platform: a leading UTF-8 byte order mark is dropped,
+/// and `\n`, `\r\n` and a lone `\r` (classic Mac) each end a line. Like [`str::lines`], a
+/// final line ending adds no empty line.
+fn text_lines(text: &str) -> impl Iterator<Item = &str> {
+    let mut rest = Some(text.strip_prefix('\u{feff}').unwrap_or(text));
+    std::iter::from_fn(move || {
+        let r = rest?;
+        match r.find(['\n', '\r']) {
+            Some(i) => {
+                let end = if r[i..].starts_with("\r\n") { 2 } else { 1 };
+                rest = Some(&r[i + end..]);
+                Some(&r[..i])
+            }
+            None => {
+                rest = None;
+                (!r.is_empty()).then_some(r)
+            }
+        }
+    })
+}
+
+/// Read a small CSV text (stiffness file, irregularity profile) row by row: blank and `#`
+/// comment lines are skipped; the first other line must be the header `columns` exactly
+/// (case-insensitive), else the error `line L: {header_error}`; every further line must have
+/// exactly as many fields, else an error with its line number. `row(L, fields)` gets each
+/// data line's 1-based number and trimmed fields; its error stops the reading there.
+/// Returns whether a header line was found at all.
+fn csv_data_lines<const N: usize>(
+    text: &str,
     path: &str,
-    columns: [&str; 2],
+    columns: [&str; N],
     header_error: &str,
-) -> Result<Option<Vec<(usize, &'a str)>>> {
-    let mut data: Option<Vec<(usize, &'a str)>> = None;
-    for (ln, line) in text.lines().enumerate() {
+    mut row: impl FnMut(usize, &[&str; N]) -> Result<()>,
+) -> Result<bool> {
+    let mut header = false;
+    for (ln, line) in text_lines(text).enumerate() {
+        let line_no = ln + 1;
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') {
             continue;
         }
-        match data.as_mut() {
-            Some(rows) => rows.push((ln, line)),
-            None => {
-                let h: Vec<_> = line
-                    .split(',')
-                    .map(|s| s.trim().to_ascii_lowercase())
-                    .collect();
-                if h.len() < 2 || h[0] != columns[0] || h[1] != columns[1] {
-                    return Err(Error::input(
-                        path,
-                        format!("line {}: {header_error}", ln + 1),
-                    ));
-                }
-                data = Some(Vec::new());
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if !header {
+            let same = fields.len() == N
+                && fields
+                    .iter()
+                    .zip(columns)
+                    .all(|(f, c)| f.eq_ignore_ascii_case(c));
+            if !same {
+                return Err(Error::input(
+                    path,
+                    format!("line {line_no}: {header_error}"),
+                ));
             }
+            header = true;
+            continue;
         }
+        let fields: [&str; N] = fields.try_into().map_err(|f: Vec<&str>| {
+            Error::input(
+                path,
+                format!(
+                    "line {line_no}: {} fields, expected {N} (`{}`)",
+                    f.len(),
+                    columns.join(",")
+                ),
+            )
+        })?;
+        row(line_no, &fields)?;
     }
-    Ok(data)
+    Ok(header)
 }
