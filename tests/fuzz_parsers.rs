@@ -389,3 +389,34 @@ fn profiles_read_alike_with_a_bom_or_any_line_ending_and_refuse_extra_fields() {
         .to_string();
     assert!(e.contains("line 1") && e.contains("x,irregularity"), "{e}");
 }
+
+/// The packager's ELF check: the crate's own cdylib passes; truncations and corrupted
+/// headers of it are refused (never a panic, never an endless loop).
+#[test]
+fn the_fmu_binary_check_accepts_the_cdylib_and_refuses_damage() {
+    use tracksettle::fmi2::elf::check_fmu_binary;
+    let exe = std::env::current_exe().unwrap();
+    let so = std::fs::read(
+        exe.parent()
+            .unwrap()
+            .parent()
+            .unwrap()
+            .join("libtracksettle.so"),
+    )
+    .expect("libtracksettle.so (cargo builds it with the tests)");
+    check_fmu_binary(&so).unwrap();
+    for cut in (0..so.len()).step_by(so.len() / 97 + 1) {
+        if cut < so.len() / 2 {
+            assert!(check_fmu_binary(&so[..cut]).is_err(), "cut at {cut}");
+        } else {
+            let _ = check_fmu_binary(&so[..cut]);
+        }
+    }
+    for at in 0..64 {
+        for v in [0u8, 0xff, 0x7f] {
+            let mut b = so.clone();
+            b[at] = v;
+            let _ = check_fmu_binary(&b);
+        }
+    }
+}

@@ -699,3 +699,120 @@ fn track_files_beyond_the_sleeper_limit_stop_at_the_first_row_too_many() {
     );
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Files in `d` whose name contains `.tmp` (what an interrupted packaging leaves).
+fn leftovers(d: &Path) -> Vec<String> {
+    std::fs::read_dir(d)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp"))
+        .collect()
+}
+
+#[test]
+fn package_refuses_an_output_that_is_an_input_or_a_directory() {
+    let d = tmp("pkg-out");
+    let text = b"sleeper,stiffness\n1,9e7\n2,1e8\n3,1.1e8\n";
+    let track = write(&d, "t.csv", text);
+    // The output is the track file (also for the model description alone).
+    fails(
+        &["package", "--track", &track, "-o", &track],
+        &[&track, "--track"],
+    );
+    fails(
+        &[
+            "package",
+            "--track",
+            &track,
+            "--model-description-only",
+            "-o",
+            &track,
+        ],
+        &[&track, "--track"],
+    );
+    assert_eq!(
+        std::fs::read(&track).unwrap(),
+        text,
+        "the track file is intact"
+    );
+    // The output is the binary to package.
+    let so = d.join("lib.so");
+    std::fs::copy(
+        Path::new(env!("CARGO_BIN_EXE_tracksettle"))
+            .parent()
+            .unwrap()
+            .join("libtracksettle.so"),
+        &so,
+    )
+    .unwrap();
+    let so_s = so.display().to_string();
+    let before = std::fs::read(&so).unwrap();
+    fails(
+        &["package", "--track", &track, "--binary", &so_s, "-o", &so_s],
+        &[&so_s, "--binary"],
+    );
+    assert_eq!(std::fs::read(&so).unwrap(), before, "the binary is intact");
+    // A directory: refused with its path, nothing left behind.
+    let dir = d.join("outdir");
+    std::fs::create_dir_all(&dir).unwrap();
+    let dir_s = dir.display().to_string();
+    fails(
+        &["package", "--track", &track, "-o", &dir_s],
+        &[&dir_s, "directory"],
+    );
+    assert!(leftovers(&d).is_empty(), "left behind: {:?}", leftovers(&d));
+    assert!(std::fs::read_dir(&dir).unwrap().next().is_none());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn package_refuses_a_binary_that_is_not_an_fmu_shared_object() {
+    let d = tmp("pkg-bin");
+    let track = write(&d, "t.csv", b"sleeper,stiffness\n1,9e7\n2,1e8\n3,1.1e8\n");
+    let fmu = d.join("x.fmu");
+    let fmu_s = fmu.display().to_string();
+    let text = write(&d, "text.so", b"not an ELF file at all");
+    let cut = {
+        let so = std::fs::read(
+            Path::new(env!("CARGO_BIN_EXE_tracksettle"))
+                .parent()
+                .unwrap()
+                .join("libtracksettle.so"),
+        )
+        .unwrap();
+        write(&d, "cut.so", &so[..100])
+    };
+    // An executable, and a shared library of something else (the C runtime's libm).
+    let libm = [
+        "/lib/x86_64-linux-gnu/libm.so.6",
+        "/usr/lib/x86_64-linux-gnu/libm.so.6",
+    ]
+    .into_iter()
+    .find(|p| Path::new(p).exists())
+    .expect("libm.so.6");
+    let exe = std::fs::canonicalize("/bin/ls")
+        .unwrap()
+        .display()
+        .to_string();
+    for (binary, what) in [
+        (text.as_str(), "ELF"),
+        (cut.as_str(), "ELF"),
+        (exe.as_str(), "shared object"),
+        (libm, "fmi2"),
+    ] {
+        fails(
+            &[
+                "package", "--track", &track, "--binary", binary, "-o", &fmu_s,
+            ],
+            &[binary, what],
+        );
+        assert!(!fmu.exists(), "{binary}: an FMU was written");
+        assert!(
+            leftovers(&d).is_empty(),
+            "{binary}: left {:?}",
+            leftovers(&d)
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

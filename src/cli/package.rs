@@ -3,7 +3,7 @@
 //! co-simulation model run natively (no FMU), for comparisons against the FMU.
 
 use std::io::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use tracksettle::fmi2::package::{self, write_fmu, FmuConfig, PackageFiles};
 use tracksettle::fmi2::vars::{self, VarTable};
@@ -100,7 +100,26 @@ fn default_binary() -> Result<PathBuf> {
     ))
 }
 
+/// Refuse an output path that is one of the inputs (`flag` names it): writing would
+/// destroy it.
+fn refuse_overwriting(output: &Path, flag: &str, input: &Path) -> Result<()> {
+    let same = match (std::fs::canonicalize(output), std::fs::canonicalize(input)) {
+        (Ok(o), Ok(i)) => o == i,
+        _ => false,
+    };
+    if same {
+        return Err(Error::input(
+            output.display(),
+            format!("is the {flag} input: choose another output path (-o)"),
+        ));
+    }
+    Ok(())
+}
+
 pub fn run(a: PackageArgs) -> Result<()> {
+    if !matches!(a.source.track.as_str(), "case1" | "case2") {
+        refuse_overwriting(&a.output, "--track", Path::new(&a.source.track))?;
+    }
     let (config, (track_name, track_bytes)) = config_and_track_file(&a.source)?;
     if a.model_description_only {
         let md = config.model_description()?;
@@ -118,6 +137,7 @@ pub fn run(a: PackageArgs) -> Result<()> {
         Some(b) => b,
         None => default_binary()?,
     };
+    refuse_overwriting(&a.output, "--binary", &binary)?;
     let mut extra = Vec::new();
     extra.push((format!("track/{track_name}"), track_bytes));
     for (name, preset) in [

@@ -9,11 +9,13 @@
 //! * [`instance`]: one instance's data (no global mutable state), logging through the
 //!   master's callback;
 //! * [`snapshot`]: FMU states and their versioned, checksummed byte serialization;
-//! * [`package`]: resources, configuration and the `.fmu` zip.
+//! * [`package`]: resources, configuration and the `.fmu` zip; [`elf`]: the check that the
+//!   binary it ships is an FMU shared object.
 //!
 //! See `docs/fmu.md` for the behaviour a master can rely on.
 
 pub mod api;
+pub mod elf;
 pub mod ffi;
 pub mod instance;
 pub mod laws;

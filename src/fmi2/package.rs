@@ -190,54 +190,90 @@ pub struct PackageFiles<'a> {
     pub extra_resources: Vec<(String, Vec<u8>)>,
 }
 
-/// Write the `.fmu` (a zip) to `out`.
+/// Write the `.fmu` (a zip) to `out`: through a temporary file next to it, renamed into
+/// place only when whole, and removed on every error. Refused before anything is written:
+/// an `out` that is a directory, a binary that is not an ELF shared object exporting the
+/// fmi2 Co-Simulation functions ([`super::elf::check_fmu_binary`]).
 pub fn write_fmu(out: &Path, config: &FmuConfig, files: &PackageFiles) -> Result<()> {
+    if out.is_dir() {
+        return Err(Error::input(
+            out.display(),
+            format!(
+                "is a directory: expected the path of the .fmu to write (e.g. {})",
+                out.join(format!("{MODEL_IDENTIFIER}.fmu")).display()
+            ),
+        ));
+    }
     let binary = std::fs::read(files.binary).map_err(|e| {
         Error::input(
             files.binary.display(),
             format!("cannot read the FMU binary (build it with cargo build --release): {e}"),
         )
     })?;
+    super::elf::check_fmu_binary(&binary).map_err(|why| {
+        Error::input(
+            files.binary.display(),
+            format!("not an FMU binary: {why}; expected the crate's cdylib (libtracksettle.so)"),
+        )
+    })?;
     let md = config.model_description()?;
     let doc = config.documentation();
     if let Some(parent) = out.parent() {
         if !parent.as_os_str().is_empty() {
-            std::fs::create_dir_all(parent)?;
+            std::fs::create_dir_all(parent)
+                .map_err(|e| Error::input(parent.display(), format!("cannot create: {e}")))?;
         }
     }
     let tmp = out.with_extension("fmu.tmp");
-    {
-        let file = std::fs::File::create(&tmp)
-            .map_err(|e| Error::input(tmp.display(), format!("cannot create: {e}")))?;
-        let mut zip = zip::ZipWriter::new(file);
-        let opts = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated)
-            .unix_permissions(0o644);
-        let zerr = |e: zip::result::ZipError| Error::input(out.display(), format!("zip: {e}"));
-        let mut add = |name: &str, bytes: &[u8]| -> Result<()> {
-            zip.start_file(name, opts).map_err(zerr)?;
-            zip.write_all(bytes)?;
-            Ok(())
-        };
-        add("modelDescription.xml", md.as_bytes())?;
-        add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary)?;
-        add(
-            &format!("resources/{CONFIG_FILE}"),
-            config.to_json()?.as_bytes(),
-        )?;
-        for (name, bytes) in &files.extra_resources {
-            if name.contains("..") || name.starts_with('/') || name.contains('\\') {
-                return Err(Error::invalid(
-                    "resource name",
-                    name,
-                    "a relative path inside resources/",
-                ));
-            }
-            add(&format!("resources/{name}"), bytes)?;
-        }
-        add("documentation/index.html", doc.as_bytes())?;
-        zip.finish().map_err(zerr)?;
+    let res = write_zip(&tmp, out, &md, &binary, config, files, &doc).and_then(|()| {
+        std::fs::rename(&tmp, out)
+            .map_err(|e| Error::input(out.display(), format!("cannot write: {e}")))
+    });
+    if res.is_err() {
+        let _ = std::fs::remove_file(&tmp);
     }
-    std::fs::rename(&tmp, out)?;
+    res
+}
+
+/// The zip's entries, written to `tmp` (`out` names the FMU in errors).
+fn write_zip(
+    tmp: &Path,
+    out: &Path,
+    md: &str,
+    binary: &[u8],
+    config: &FmuConfig,
+    files: &PackageFiles,
+    doc: &str,
+) -> Result<()> {
+    let file = std::fs::File::create(tmp)
+        .map_err(|e| Error::input(tmp.display(), format!("cannot create: {e}")))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let zerr = |e: zip::result::ZipError| Error::input(out.display(), format!("zip: {e}"));
+    let mut add = |name: &str, bytes: &[u8]| -> Result<()> {
+        zip.start_file(name, opts).map_err(zerr)?;
+        zip.write_all(bytes)?;
+        Ok(())
+    };
+    add("modelDescription.xml", md.as_bytes())?;
+    add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), binary)?;
+    add(
+        &format!("resources/{CONFIG_FILE}"),
+        config.to_json()?.as_bytes(),
+    )?;
+    for (name, bytes) in &files.extra_resources {
+        if name.contains("..") || name.starts_with('/') || name.contains('\\') {
+            return Err(Error::invalid(
+                "resource name",
+                name,
+                "a relative path inside resources/",
+            ));
+        }
+        add(&format!("resources/{name}"), bytes)?;
+    }
+    add("documentation/index.html", doc.as_bytes())?;
+    zip.finish().map_err(zerr)?;
     Ok(())
 }
