@@ -25,6 +25,9 @@ pub enum Error {
     /// Anything from the FMI import side (the master).
     #[error("FMU: {0}")]
     Fmu(String),
+    /// The run was asked to stop (SIGINT) and stopped cleanly: where it stands and how to go on.
+    #[error("interrupted {0}")]
+    Interrupted(String),
     #[error(transparent)]
     Io(#[from] std::io::Error),
 }

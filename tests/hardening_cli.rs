@@ -816,3 +816,94 @@ fn package_refuses_a_binary_that_is_not_an_fmu_shared_object() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// Entries of a directory (empty when it does not exist).
+fn entries(d: &Path) -> Vec<String> {
+    std::fs::read_dir(d)
+        .map(|r| {
+            r.filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+#[test]
+fn sigint_writes_a_final_checkpoint_removes_the_unpacked_fmu_and_resumes() {
+    let d = tmp("sigint");
+    let fmu = small_fmu(&d);
+    // Far more passages than run before the signal arrives.
+    let cfg = write(
+        &d,
+        "long.toml",
+        CONFIG
+            .replace("cycles = 1000\n", "cycles = 100000000\n")
+            .as_bytes(),
+    );
+    let child_tmp = d.join("tmp");
+    std::fs::create_dir_all(&child_tmp).unwrap();
+    let out = d.join("out");
+    let out_s = out.display().to_string();
+    let mut child = bin()
+        .args(["run", &cfg, "--fmu", &fmu, "--out", &out_s, "-q"])
+        .env("TMPDIR", &child_tmp)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Its first output: the run is under way (the FMU is unpacked by then).
+    let mut polls = 0;
+    while !out.join("history.csv").exists() {
+        assert!(child.try_wait().unwrap().is_none(), "the run ended early");
+        polls += 1;
+        assert!(polls < 60_000, "no history.csv written");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(
+        !entries(&child_tmp).is_empty(),
+        "the importer unpacks the FMU under TMPDIR"
+    );
+    let pid = libc::pid_t::try_from(child.id()).unwrap();
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGINT) }, 0);
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "exit status; stderr:\n{stderr}");
+    let lines: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 1, "one line expected:\n{stderr}");
+    let ckpt = out.join("checkpoint.bin").display().to_string();
+    for part in [ckpt.as_str(), "--resume", cfg.as_str(), out_s.as_str()] {
+        assert!(lines[0].contains(part), "{part:?} missing in: {}", lines[0]);
+    }
+    assert!(
+        entries(&child_tmp).is_empty(),
+        "left under TMPDIR: {:?}",
+        entries(&child_tmp)
+    );
+    // The checkpoint resumes: one more step equals a fresh run of as many steps.
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["complete"], false);
+    let steps = summary["steps"].as_u64().unwrap();
+    let run = |dir: &str, extra: &[&str]| {
+        let mut a = vec![
+            "run",
+            cfg.as_str(),
+            "--fmu",
+            fmu.as_str(),
+            "--out",
+            dir,
+            "-q",
+        ];
+        a.extend_from_slice(extra);
+        succeeds(&a);
+        std::fs::read(Path::new(dir).join("history.csv")).unwrap()
+    };
+    let resumed = run(&out_s, &["--resume", "--stop-after-steps", "1"]);
+    let fresh_dir = d.join("fresh").display().to_string();
+    let fresh = run(
+        &fresh_dir,
+        &["--stop-after-steps", &(steps + 1).to_string()],
+    );
+    assert_eq!(resumed, fresh, "resumed after {steps} steps");
+    let _ = std::fs::remove_dir_all(&d);
+}

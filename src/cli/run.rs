@@ -2,6 +2,8 @@
 //! case-study comparison). The work is in `tracksettle::master`.
 
 use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 use std::time::Duration;
 
 use tracksettle::master::output::OutDir;
@@ -83,6 +85,18 @@ fn check_fmu_archive(fmu: &std::path::Path) -> tracksettle::Result<()> {
     Ok(())
 }
 
+/// A flag SIGINT (Ctrl-C) sets; the run loop stops at the next step with a checkpoint and
+/// the importer's temporary directory is removed as the FMU is dropped. A second SIGINT,
+/// while the first is being honoured, ends the process at once with 130.
+fn interrupt_flag() -> tracksettle::Result<Arc<AtomicBool>> {
+    use signal_hook::consts::SIGINT;
+    let flag = Arc::new(AtomicBool::new(false));
+    // Registered first, so it sees the flag as it was before this signal.
+    signal_hook::flag::register_conditional_shutdown(SIGINT, 130, Arc::clone(&flag))?;
+    signal_hook::flag::register(SIGINT, Arc::clone(&flag))?;
+    Ok(flag)
+}
+
 fn packager() -> Option<PathBuf> {
     std::env::current_exe().ok()
 }
@@ -105,7 +119,18 @@ pub fn run(a: RunArgs) -> tracksettle::Result<()> {
     opts.resume = a.resume;
     opts.stop_after_steps = a.stop_after_steps;
     opts.flush_interval = Duration::from_millis(500);
-    let s = session::run(&cfg, &fmu, &opts)?;
+    opts.interrupt = Some(interrupt_flag()?);
+    let s = match session::run(&cfg, &fmu, &opts) {
+        Err(tracksettle::Error::Interrupted(at)) => {
+            return Err(tracksettle::Error::Interrupted(format!(
+                "{at}; continue with `tracksettle run {} --fmu {} --out {} --resume`",
+                a.config.display(),
+                a.fmu.display(),
+                out_dir.display()
+            )))
+        }
+        r => r?,
+    };
     println!(
         "{}: N = {} in {} passages ({} run, {} steps, {} rejected), mean {:.4} mm, max {:.4} mm, SD {:.4} mm, {:.2} s{}",
         s.name,

@@ -3,6 +3,8 @@
 //! and show progress.
 
 use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -32,6 +34,9 @@ pub struct RunOptions {
     /// Also write a restart checkpoint at least this often (so an interrupted run loses
     /// little); checkpoints are cheap (the FMU state is tens of kB).
     pub checkpoint_interval: Duration,
+    /// Set (by a signal handler) to stop between steps: a final checkpoint, the files
+    /// flushed, then [`Error::Interrupted`].
+    pub interrupt: Option<Arc<AtomicBool>>,
 }
 
 impl RunOptions {
@@ -43,6 +48,7 @@ impl RunOptions {
             stop_after_steps: None,
             flush_interval: Duration::from_millis(500),
             checkpoint_interval: Duration::from_secs(10),
+            interrupt: None,
         }
     }
 }
@@ -248,6 +254,8 @@ pub fn run_loop<S: Stepper>(
     let pb = progress_bar(cfg.cycles, opts.progress);
     match lp.drive(stepper, &pb) {
         Ok(summary) => Ok(summary),
+        // Checkpointed and flushed already.
+        Err(e @ Error::Interrupted(_)) => Err(e),
         Err(e) => {
             // Keep what was computed up to the failure (every write is atomic).
             let _ = lp.flush(false);
@@ -270,6 +278,21 @@ impl Loop<'_> {
         let every = cfg.output.checkpoint_every;
 
         while lp.n < cfg.cycles {
+            if opts
+                .interrupt
+                .as_ref()
+                .is_some_and(|f| f.load(Ordering::SeqCst))
+            {
+                lp.checkpoint(stepper)?;
+                lp.flush(false)?;
+                pb.abandon_with_message("interrupted");
+                return Err(Error::Interrupted(format!(
+                    "at N = {} after {} steps; checkpoint written to {}",
+                    lp.n,
+                    lp.steps,
+                    opts.out.checkpoint().display()
+                )));
+            }
             if opts.stop_after_steps.is_some_and(|k| steps_here >= k) {
                 lp.checkpoint(stepper)?;
                 lp.flush(false)?;
