@@ -907,3 +907,55 @@ fn sigint_writes_a_final_checkpoint_removes_the_unpacked_fmu_and_resumes() {
     assert_eq!(resumed, fresh, "resumed after {steps} steps");
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn sigint_stops_a_study_and_removes_every_unpacked_fmu() {
+    let d = tmp("sigint-study");
+    let fmu = small_fmu(&d);
+    let case = d.join("long");
+    std::fs::create_dir_all(&case).unwrap();
+    for name in ["a", "b", "c"] {
+        std::fs::write(
+            case.join(format!("{name}.toml")),
+            CONFIG.replace("cycles = 1000\n", "cycles = 100000000\n"),
+        )
+        .unwrap();
+    }
+    let child_tmp = d.join("tmp");
+    std::fs::create_dir_all(&child_tmp).unwrap();
+    let out = d.join("out");
+    let (configs, out_s) = (d.display().to_string(), out.display().to_string());
+    let mut child = bin()
+        .args(["study", "long", "--configs", &configs, "--fmu", &fmu])
+        .args(["--out", &out_s, "--threads", "2", "-q"])
+        .env("TMPDIR", &child_tmp)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut polls = 0;
+    while !out.join("a").join("history.csv").exists() {
+        assert!(child.try_wait().unwrap().is_none(), "the study ended early");
+        polls += 1;
+        assert!(polls < 60_000, "no history.csv written");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let pid = libc::pid_t::try_from(child.id()).unwrap();
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGINT) }, 0);
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "exit status; stderr:\n{stderr}");
+    let lines: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 1, "one line expected:\n{stderr}");
+    assert!(
+        lines[0].contains("interrupted") && lines[0].contains(&out_s),
+        "{}",
+        lines[0]
+    );
+    assert!(
+        entries(&child_tmp).is_empty(),
+        "left under TMPDIR: {:?}",
+        entries(&child_tmp)
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}

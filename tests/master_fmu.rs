@@ -276,6 +276,7 @@ fn a_study_gives_the_same_results_on_one_thread_and_on_two() {
             packager: Some(packager()),
             quiet: true,
             report_only: false,
+            interrupt: None,
         };
         let report = tracksettle::master::study::run_study(&o).unwrap();
         assert_eq!(report.runs.len(), 3);

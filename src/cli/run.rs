@@ -170,6 +170,11 @@ pub fn study(a: StudyArgs) -> tracksettle::Result<()> {
         packager: packager(),
         quiet: a.quiet,
         report_only: a.report_only,
+        interrupt: if a.report_only {
+            None
+        } else {
+            Some(interrupt_flag()?)
+        },
     };
     let report = study::run_study(&opts)?;
     println!("{}", report.table);

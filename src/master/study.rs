@@ -10,8 +10,8 @@
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex};
 use std::time::Instant;
 
 use crate::master::config::{Config, LawName, VehiclePreset};
@@ -36,6 +36,10 @@ pub struct StudyOptions {
     pub quiet: bool,
     /// Do not run: rebuild the figures and the comparison from the runs' files in `out`.
     pub report_only: bool,
+    /// Set (by a signal handler) to stop: the running runs stop at their next step (see
+    /// [`RunOptions::interrupt`]), no further run starts, and the study ends with
+    /// [`Error::Interrupted`] once every FMU is dropped (their temporary directories with them).
+    pub interrupt: Option<Arc<AtomicBool>>,
 }
 
 /// One finished run of the study.
@@ -133,6 +137,11 @@ pub fn run_study(o: &StudyOptions) -> Result<StudyReport> {
             &o.out,
         )?);
     }
+    let interrupted = || {
+        o.interrupt
+            .as_ref()
+            .is_some_and(|f| f.load(Ordering::SeqCst))
+    };
     let next = AtomicUsize::new(0);
     let results: Mutex<Vec<Option<Result<Summary>>>> = Mutex::new(Vec::new());
     results
@@ -145,6 +154,9 @@ pub fn run_study(o: &StudyOptions) -> Result<StudyReport> {
     std::thread::scope(|scope| {
         for _ in 0..o.threads.min(total) {
             scope.spawn(|| loop {
+                if interrupted() {
+                    break;
+                }
                 let k = next.fetch_add(1, Ordering::SeqCst);
                 if k >= total {
                     break;
@@ -155,10 +167,11 @@ pub fn run_study(o: &StudyOptions) -> Result<StudyReport> {
                 let r = OutDir::create(&o.out.join(&stem)).and_then(|out| {
                     let mut opts = RunOptions::new(out);
                     opts.progress = false;
+                    opts.interrupt = o.interrupt.clone();
                     session::run(cfg, &fmus[k], &opts)
                 });
                 let d = done.fetch_add(1, Ordering::SeqCst) + 1;
-                if !o.quiet {
+                if !o.quiet && !matches!(r, Err(Error::Interrupted(_))) {
                     match &r {
                         Ok(s) => eprintln!(
                             "[{d}/{total}] {stem}: mean {:.4} mm, max {:.4} mm, {} passages run, {:.1} s",
@@ -176,6 +189,16 @@ pub fn run_study(o: &StudyOptions) -> Result<StudyReport> {
             });
         }
     });
+    if interrupted() {
+        return Err(Error::Interrupted(format!(
+            "after {} of {total} runs finished; each run's files (and checkpoint) are in {}",
+            results
+                .lock()
+                .map(|v| v.iter().filter(|r| matches!(r, Some(Ok(_)))).count())
+                .unwrap_or(0),
+            o.out.display()
+        )));
+    }
     let results = results
         .into_inner()
         .map_err(|_| Error::Fmu("poisoned".into()))?;
