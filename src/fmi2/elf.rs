@@ -32,7 +32,7 @@ fn u64_at(b: &[u8], at: u64) -> Option<u64> {
     bytes_at(b, at).map(u64::from_le_bytes)
 }
 
-/// The `i`-th of `count` table entries of `size` bytes at `offset` (None: outside the file).
+/// Offset of entry `i` of a table of `size`-byte entries at `offset` (None: it overflows).
 fn entry(offset: u64, size: u64, i: u64) -> Option<u64> {
     offset.checked_add(size.checked_mul(i)?)
 }
