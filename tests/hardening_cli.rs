@@ -412,3 +412,550 @@ fn broken_fmus_and_what_they_refuse() {
     }
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// A 4-sleeper FMU packaged into `d` (fast to run), and its path.
+fn small_fmu(d: &Path) -> String {
+    let track = write(
+        d,
+        "small.csv",
+        b"sleeper,stiffness\n1,9e7\n2,1e8\n3,1.1e8\n4,1e8\n",
+    );
+    let fmu = d.join("small.fmu").display().to_string();
+    let out = bin()
+        .args(["package", "--track", &track, "-o", &fmu])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "the packager: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    fmu
+}
+
+fn as_refs(v: &[String]) -> Vec<&str> {
+    v.iter().map(String::as_str).collect()
+}
+
+/// Run and expect success; returns stdout.
+fn succeeds(args: &[&str]) -> String {
+    let out = bin().args(args).output().expect("run tracksettle");
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn resume_refuses_a_damaged_checkpoint() {
+    let d = tmp("ckpt");
+    let fmu = small_fmu(&d);
+    let cfg = write(
+        &d,
+        "ok.toml",
+        CONFIG
+            .replace("cycles = 1000\n", "cycles = 100000\n")
+            .as_bytes(),
+    );
+    let out = d.join("out").display().to_string();
+    let run = |extra: &[&str]| {
+        let mut a = vec![
+            "run",
+            cfg.as_str(),
+            "--fmu",
+            fmu.as_str(),
+            "--out",
+            out.as_str(),
+            "-q",
+        ];
+        a.extend_from_slice(extra);
+        a.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    succeeds(&as_refs(&run(&["--stop-after-steps", "3"])));
+    let ckpt = d.join("out").join("checkpoint.bin");
+    let good = std::fs::read(&ckpt).unwrap();
+    // Where the FMU's own (checksummed) state lies: flips outside it were accepted.
+    let state = good
+        .windows(8)
+        .position(|w| w == b"TRKSTATE")
+        .expect("the FMU state in the checkpoint");
+    let ckpt_s = ckpt.display().to_string();
+    let resume = run(&["--resume"]);
+    for at in [
+        0,
+        9,
+        20,
+        state / 2,
+        state - 1,
+        good.len() - 40,
+        good.len() - 1,
+    ] {
+        let mut b = good.clone();
+        b[at] ^= 0x10;
+        std::fs::write(&ckpt, &b).unwrap();
+        fails(&as_refs(&resume), &[&ckpt_s, "corrupt"]);
+    }
+    let mut b = good.clone();
+    b.extend_from_slice(b"trailing junk");
+    std::fs::write(&ckpt, &b).unwrap();
+    fails(&as_refs(&resume), &[&ckpt_s, "corrupt"]);
+    std::fs::write(&ckpt, &good[..good.len() - 7]).unwrap();
+    fails(&as_refs(&resume), &[&ckpt_s, "truncated"]);
+    // Nothing was written into history.csv from a refused checkpoint; the intact one resumes.
+    std::fs::write(&ckpt, &good).unwrap();
+    succeeds(&as_refs(&resume));
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn run_names_with_control_characters_are_refused() {
+    let d = tmp("name");
+    let fmu = small_fmu(&d);
+    let out = d.join("out").display().to_string();
+    for (tag, escaped) in [
+        ("nul", "\\u0000"),
+        ("newline", "\\n"),
+        ("escape", "\\u001b[2J"),
+    ] {
+        let cfg = write(
+            &d,
+            &format!("{tag}.toml"),
+            CONFIG
+                .replace("name = \"cli\"", &format!("name = \"a{escaped}b\""))
+                .as_bytes(),
+        );
+        fails(
+            &["run", &cfg, "--fmu", &fmu, "--out", &out, "-q"],
+            &["name", "control character"],
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn negative_law_numbers_are_values_with_or_without_equals() {
+    for args in [
+        &["native-run", "--law", "-1"][..],
+        &["native-run", "--law=-1"],
+        &[
+            "package",
+            "--law",
+            "-1",
+            "--model-description-only",
+            "-o",
+            "/nonexistent/md.xml",
+        ],
+    ] {
+        fails(args, &["-1", "law"]);
+    }
+}
+
+/// A case directory with one valid configuration, for `study`.
+fn study_case(d: &Path) -> String {
+    let case = d.join("mini");
+    std::fs::create_dir_all(&case).unwrap();
+    std::fs::write(case.join("a.toml"), CONFIG).unwrap();
+    d.display().to_string()
+}
+
+#[test]
+fn study_threads_must_be_at_least_one() {
+    let d = tmp("threads");
+    let configs = study_case(&d);
+    let out = d.join("out").display().to_string();
+    fails(
+        &[
+            "study",
+            "mini",
+            "--configs",
+            &configs,
+            "--out",
+            &out,
+            "--threads",
+            "0",
+            "-q",
+            "--report-only",
+        ],
+        &["--threads", "0", ">= 1"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn study_report_only_without_runs_fails() {
+    let d = tmp("report");
+    let configs = study_case(&d);
+    let out = d.join("empty").display().to_string();
+    std::fs::create_dir_all(&out).unwrap();
+    fails(
+        &[
+            "study",
+            "mini",
+            "--configs",
+            &configs,
+            "--out",
+            &out,
+            "-q",
+            "--report-only",
+        ],
+        &[&out, "summary.json", "no finished run"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// The `sleeper[i].stiffness` start values the packager writes for a track file (through
+/// `package --model-description-only`, which parses the file exactly as the FMU build does).
+fn packaged_stiffness(d: &Path, track: &str) -> Vec<String> {
+    let md = d.join("md.xml");
+    let _ = std::fs::remove_file(&md);
+    succeeds(&[
+        "package",
+        "--track",
+        track,
+        "--model-description-only",
+        "-o",
+        &md.display().to_string(),
+    ]);
+    let xml = std::fs::read_to_string(&md).unwrap();
+    xml.split("name=\"sleeper[")
+        .skip(1)
+        .filter(|v| v.contains("].stiffness\""))
+        .map(|v| {
+            let s = &v[v.find("start=\"").unwrap() + 7..];
+            s[..s.find('"').unwrap()].to_string()
+        })
+        .collect()
+}
+
+#[test]
+fn track_files_with_a_bom_or_any_line_ending_read_alike() {
+    let d = tmp("eol");
+    let lf = "# comment\nsleeper,stiffness\n1,9e7\n2,1e8\n3,1.1e8\n";
+    let plain = write(&d, "lf.csv", lf.as_bytes());
+    let reference = packaged_stiffness(&d, &plain);
+    assert_eq!(reference.len(), 3);
+    let variants = [
+        ("bom", format!("\u{feff}{lf}")),
+        ("crlf", lf.replace('\n', "\r\n")),
+        ("cr", lf.replace('\n', "\r")),
+        ("bom-cr", format!("\u{feff}{}", lf.replace('\n', "\r"))),
+    ];
+    for (tag, text) in variants {
+        let p = write(&d, &format!("{tag}.csv"), text.as_bytes());
+        assert_eq!(packaged_stiffness(&d, &p), reference, "{tag}");
+    }
+    // A lone CR counts as a line break for the line numbers too.
+    let cr = write(&d, "cr-bad.csv", b"sleeper,stiffness\r1,9e7\r2,x\r");
+    fails(
+        &["passage", "--track", &cr],
+        &[&cr, "line 3", "not a number"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn track_files_with_extra_columns_or_fields_are_refused() {
+    let d = tmp("cols");
+    let header = write(
+        &d,
+        "header.csv",
+        b"sleeper,stiffness,note\n1,9e7,a\n2,1e8,b\n",
+    );
+    fails(
+        &["passage", "--track", &header],
+        &[&header, "line 1", "sleeper,stiffness"],
+    );
+    let field = write(
+        &d,
+        "field.csv",
+        b"sleeper,stiffness\n1,9e7\n2,1e8,5\n3,1e8\n",
+    );
+    fails(
+        &["passage", "--track", &field],
+        &[&field, "line 3", "3 fields", "expected 2"],
+    );
+    let trailing = write(&d, "trailing.csv", b"sleeper,stiffness\n1,9e7,\n2,1e8\n");
+    fails(
+        &["passage", "--track", &trailing],
+        &[&trailing, "line 2", "expected 2"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn track_files_beyond_the_sleeper_limit_stop_at_the_first_row_too_many() {
+    let d = tmp("limit");
+    let mut text = String::from("sleeper,stiffness\n");
+    for i in 1..=200_001 {
+        text.push_str(&format!("{i},1e8\n"));
+    }
+    let big = write(&d, "big.csv", text.as_bytes());
+    // Row 100001 is on line 100002: the parser stops there, not after reading 200001 rows.
+    fails(
+        &["passage", "--track", &big],
+        &[&big, "line 100002", "at most 100000"],
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// Files in `d` whose name contains `.tmp` (what an interrupted packaging leaves).
+fn leftovers(d: &Path) -> Vec<String> {
+    std::fs::read_dir(d)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp"))
+        .collect()
+}
+
+#[test]
+fn package_refuses_an_output_that_is_an_input_or_a_directory() {
+    let d = tmp("pkg-out");
+    let text = b"sleeper,stiffness\n1,9e7\n2,1e8\n3,1.1e8\n";
+    let track = write(&d, "t.csv", text);
+    // The output is the track file (also for the model description alone).
+    fails(
+        &["package", "--track", &track, "-o", &track],
+        &[&track, "--track"],
+    );
+    fails(
+        &[
+            "package",
+            "--track",
+            &track,
+            "--model-description-only",
+            "-o",
+            &track,
+        ],
+        &[&track, "--track"],
+    );
+    assert_eq!(
+        std::fs::read(&track).unwrap(),
+        text,
+        "the track file is intact"
+    );
+    // The output is the binary to package.
+    let so = d.join("lib.so");
+    std::fs::copy(
+        Path::new(env!("CARGO_BIN_EXE_tracksettle"))
+            .parent()
+            .unwrap()
+            .join("libtracksettle.so"),
+        &so,
+    )
+    .unwrap();
+    let so_s = so.display().to_string();
+    let before = std::fs::read(&so).unwrap();
+    fails(
+        &["package", "--track", &track, "--binary", &so_s, "-o", &so_s],
+        &[&so_s, "--binary"],
+    );
+    assert_eq!(std::fs::read(&so).unwrap(), before, "the binary is intact");
+    // A directory: refused with its path, nothing left behind.
+    let dir = d.join("outdir");
+    std::fs::create_dir_all(&dir).unwrap();
+    let dir_s = dir.display().to_string();
+    fails(
+        &["package", "--track", &track, "-o", &dir_s],
+        &[&dir_s, "directory"],
+    );
+    assert!(leftovers(&d).is_empty(), "left behind: {:?}", leftovers(&d));
+    assert!(std::fs::read_dir(&dir).unwrap().next().is_none());
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn package_refuses_a_binary_that_is_not_an_fmu_shared_object() {
+    let d = tmp("pkg-bin");
+    let track = write(&d, "t.csv", b"sleeper,stiffness\n1,9e7\n2,1e8\n3,1.1e8\n");
+    let fmu = d.join("x.fmu");
+    let fmu_s = fmu.display().to_string();
+    let text = write(&d, "text.so", b"not an ELF file at all");
+    let cut = {
+        let so = std::fs::read(
+            Path::new(env!("CARGO_BIN_EXE_tracksettle"))
+                .parent()
+                .unwrap()
+                .join("libtracksettle.so"),
+        )
+        .unwrap();
+        write(&d, "cut.so", &so[..100])
+    };
+    // An executable, and a shared library of something else (the C runtime's libm).
+    let libm = [
+        "/lib/x86_64-linux-gnu/libm.so.6",
+        "/usr/lib/x86_64-linux-gnu/libm.so.6",
+    ]
+    .into_iter()
+    .find(|p| Path::new(p).exists())
+    .expect("libm.so.6");
+    let exe = std::fs::canonicalize("/bin/ls")
+        .unwrap()
+        .display()
+        .to_string();
+    for (binary, what) in [
+        (text.as_str(), "ELF"),
+        (cut.as_str(), "ELF"),
+        (exe.as_str(), "shared object"),
+        (libm, "fmi2"),
+    ] {
+        fails(
+            &[
+                "package", "--track", &track, "--binary", binary, "-o", &fmu_s,
+            ],
+            &[binary, what],
+        );
+        assert!(!fmu.exists(), "{binary}: an FMU was written");
+        assert!(
+            leftovers(&d).is_empty(),
+            "{binary}: left {:?}",
+            leftovers(&d)
+        );
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+/// Entries of a directory (empty when it does not exist).
+fn entries(d: &Path) -> Vec<String> {
+    std::fs::read_dir(d)
+        .map(|r| {
+            r.filter_map(|e| e.ok())
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+#[test]
+fn sigint_writes_a_final_checkpoint_removes_the_unpacked_fmu_and_resumes() {
+    let d = tmp("sigint");
+    let fmu = small_fmu(&d);
+    // Far more passages than run before the signal arrives.
+    let cfg = write(
+        &d,
+        "long.toml",
+        CONFIG
+            .replace("cycles = 1000\n", "cycles = 100000000\n")
+            .as_bytes(),
+    );
+    let child_tmp = d.join("tmp");
+    std::fs::create_dir_all(&child_tmp).unwrap();
+    let out = d.join("out");
+    let out_s = out.display().to_string();
+    let mut child = bin()
+        .args(["run", &cfg, "--fmu", &fmu, "--out", &out_s, "-q"])
+        .env("TMPDIR", &child_tmp)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // Its first output: the run is under way (the FMU is unpacked by then).
+    let mut polls = 0;
+    while !out.join("history.csv").exists() {
+        assert!(child.try_wait().unwrap().is_none(), "the run ended early");
+        polls += 1;
+        assert!(polls < 60_000, "no history.csv written");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    assert!(
+        !entries(&child_tmp).is_empty(),
+        "the importer unpacks the FMU under TMPDIR"
+    );
+    let pid = libc::pid_t::try_from(child.id()).unwrap();
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGINT) }, 0);
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "exit status; stderr:\n{stderr}");
+    let lines: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 1, "one line expected:\n{stderr}");
+    let ckpt = out.join("checkpoint.bin").display().to_string();
+    for part in [ckpt.as_str(), "--resume", cfg.as_str(), out_s.as_str()] {
+        assert!(lines[0].contains(part), "{part:?} missing in: {}", lines[0]);
+    }
+    assert!(
+        entries(&child_tmp).is_empty(),
+        "left under TMPDIR: {:?}",
+        entries(&child_tmp)
+    );
+    // The checkpoint resumes: one more step equals a fresh run of as many steps.
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["complete"], false);
+    let steps = summary["steps"].as_u64().unwrap();
+    let run = |dir: &str, extra: &[&str]| {
+        let mut a = vec![
+            "run",
+            cfg.as_str(),
+            "--fmu",
+            fmu.as_str(),
+            "--out",
+            dir,
+            "-q",
+        ];
+        a.extend_from_slice(extra);
+        succeeds(&a);
+        std::fs::read(Path::new(dir).join("history.csv")).unwrap()
+    };
+    let resumed = run(&out_s, &["--resume", "--stop-after-steps", "1"]);
+    let fresh_dir = d.join("fresh").display().to_string();
+    let fresh = run(
+        &fresh_dir,
+        &["--stop-after-steps", &(steps + 1).to_string()],
+    );
+    assert_eq!(resumed, fresh, "resumed after {steps} steps");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn sigint_stops_a_study_and_removes_every_unpacked_fmu() {
+    let d = tmp("sigint-study");
+    let fmu = small_fmu(&d);
+    let case = d.join("long");
+    std::fs::create_dir_all(&case).unwrap();
+    for name in ["a", "b", "c"] {
+        std::fs::write(
+            case.join(format!("{name}.toml")),
+            CONFIG.replace("cycles = 1000\n", "cycles = 100000000\n"),
+        )
+        .unwrap();
+    }
+    let child_tmp = d.join("tmp");
+    std::fs::create_dir_all(&child_tmp).unwrap();
+    let out = d.join("out");
+    let (configs, out_s) = (d.display().to_string(), out.display().to_string());
+    let mut child = bin()
+        .args(["study", "long", "--configs", &configs, "--fmu", &fmu])
+        .args(["--out", &out_s, "--threads", "2", "-q"])
+        .env("TMPDIR", &child_tmp)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut polls = 0;
+    while !out.join("a").join("history.csv").exists() {
+        assert!(child.try_wait().unwrap().is_none(), "the study ended early");
+        polls += 1;
+        assert!(polls < 60_000, "no history.csv written");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let pid = libc::pid_t::try_from(child.id()).unwrap();
+    assert_eq!(unsafe { libc::kill(pid, libc::SIGINT) }, 0);
+    let o = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(130), "exit status; stderr:\n{stderr}");
+    let lines: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 1, "one line expected:\n{stderr}");
+    assert!(
+        lines[0].contains("interrupted") && lines[0].contains(&out_s),
+        "{}",
+        lines[0]
+    );
+    assert!(
+        entries(&child_tmp).is_empty(),
+        "left under TMPDIR: {:?}",
+        entries(&child_tmp)
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
