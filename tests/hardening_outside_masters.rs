@@ -472,10 +472,14 @@ fn messages_print_huge_and_tiny_numbers_compactly() {
 
 #[test]
 fn the_model_prints_huge_times_compactly() {
-    // The model's own messages (here: a communication point behind the model time) use
-    // the same number format.
+    // The model's own messages (here: a start time far beyond the resolvable range, and a
+    // communication point behind the model time) use the same number format.
     let mut m = tracksettle::model::Model::new(default_small());
-    m.initialize(1e300).unwrap();
-    let e = m.advance_to(0.0).unwrap_err().to_string();
-    assert!(e.contains("the model time 1e300"), "{} chars: {e}", e.len());
+    let e = m.initialize(1e300).unwrap_err().to_string();
+    assert!(e.contains("startTime = 1e300 "), "{} chars: {e}", e.len());
+    assert!(e.len() < 400, "{} chars: {e}", e.len());
+    m.initialize(1e6).unwrap();
+    let e = m.advance_to(-1e300).unwrap_err().to_string();
+    assert!(e.contains("-1e300"), "{} chars: {e}", e.len());
+    assert!(e.len() < 400, "{} chars: {e}", e.len());
 }
