@@ -159,7 +159,7 @@ fn a_start_time_that_cannot_resolve_the_step_is_refused() {
         assert!(
             f.logged(&[
                 "startTime",
-                &format!("{start}"),
+                &format!("{}", tracksettle::error::Num(start)),
                 "out of range",
                 "a finite time in (-"
             ]),
