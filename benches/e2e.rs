@@ -60,10 +60,7 @@ fn overhead(fmu: &Path, passages: usize, rounds: usize) -> (f64, f64) {
     let mut params = FmuConfig::load(&st.info.resources)
         .expect("model.json")
         .params;
-    let (speed, axle, unsprung) = cfg.vehicle.resolved();
-    params.vehicle.speed = speed;
-    params.vehicle.axle_load = axle;
-    params.vehicle.unsprung_mass = unsprung;
+    params.vehicle = cfg.vehicle.resolved();
     params.law = law_from_number(i64::from(cfg.law.name.code())).unwrap();
     let mut m = Model::new(params);
     m.initialize(0.0).unwrap();

@@ -38,7 +38,12 @@ fn error_of(text: &str) -> String {
 #[test]
 fn base_configuration_is_accepted() {
     let c = Config::from_toml_str(BASE, "test.toml").unwrap();
-    assert_eq!(c.vehicle.resolved(), (20.0, 22_500.0, 1350.0));
+    let v = c.vehicle.resolved();
+    assert_eq!(
+        (v.speed, v.axle_load, v.unsprung_mass),
+        (20.0, 22_500.0, 1350.0)
+    );
+    assert_eq!(v.wheelbase, 1.8, "the freight preset's other values");
     assert_eq!(c.law.semi["sigmaU"], 1.12e6);
     assert_eq!(c.parameters["track.padStiffness"], 2e8);
     assert_eq!(c.save_points(), vec![1000.0, 320000.0, 500000.0]);

@@ -1,9 +1,9 @@
 //! The master driving the real FMU (built here by the project's packager for a small
 //! 12-sleeper track): adaptive ΔN against fixed ΔN, a resumed run against an uninterrupted
-//! one, bad values refused with their key, and an FMU built for a configuration's track.
+//! one, bad values refused with their key, an FMU built for a configuration's track, and
+//! every vehicle parameter of the preset reaching the FMU.
 //!
-//! If the FMU cannot be built (the packager or the cdylib missing), each test says so and
-//! returns without checking anything.
+//! If the FMU cannot be built (the packager or the cdylib missing), the tests fail.
 
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -13,6 +13,7 @@ use tracksettle::master::config::Config;
 use tracksettle::master::output::{read_history, read_sleepers, OutDir};
 use tracksettle::master::runner::RunOptions;
 use tracksettle::master::session;
+use tracksettle::vehicle::{VehicleParams, VehiclePreset};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -46,31 +47,35 @@ fn packager() -> PathBuf {
     PathBuf::from(env!("CARGO_BIN_EXE_tracksettle"))
 }
 
-/// The small-track FMU, built once per test process (None, with a message, if impossible).
-fn small_fmu() -> Option<&'static PathBuf> {
-    static FMU: OnceLock<Option<PathBuf>> = OnceLock::new();
-    FMU.get_or_init(|| {
+/// The small-track FMU, built once per test process by the project's packager
+/// (`tracksettle package`); a test that needs it fails if it cannot be built.
+fn small_fmu() -> &'static PathBuf {
+    static FMU: OnceLock<std::result::Result<PathBuf, String>> = OnceLock::new();
+    let built = FMU.get_or_init(|| {
         // One fixed path, rebuilt by every test process (the packager writes it atomically),
         // so repeated runs do not pile up FMUs.
         let out = work().join("small12.fmu");
-        match session::build_fmu(&packager(), &small_track(), &out) {
-            Ok(()) => Some(out),
-            Err(e) => {
-                eprintln!("SKIPPED: the test FMU cannot be built: {e}");
-                None
-            }
-        }
-    })
-    .as_ref()
+        session::build_fmu(&packager(), &small_track(), &out)
+            .map(|()| out)
+            .map_err(|e| e.to_string())
+    });
+    match built {
+        Ok(p) => p,
+        Err(e) => panic!("the test FMU cannot be built: {e}"),
+    }
 }
 
 fn config(law: &str, cycles: u64, schedule: &str, extra: &str) -> Config {
+    config_for("class91", law, cycles, schedule, extra)
+}
+
+fn config_for(vehicle: &str, law: &str, cycles: u64, schedule: &str, extra: &str) -> Config {
     let text = format!(
         r#"
         track = "{}"
         cycles = {cycles}
         [vehicle]
-        preset = "class91"
+        preset = "{vehicle}"
         [law]
         name = "{law}"
         [schedule]
@@ -108,7 +113,7 @@ fn final_settlement(dir: &Path) -> Vec<f64> {
 
 #[test]
 fn adaptive_matches_fixed_small_delta_n_with_fewer_passages() {
-    let Some(fmu) = small_fmu() else { return };
+    let fmu = small_fmu();
     let cycles = 30_000;
     for law in ["semi-analytical", "sato"] {
         let fixed_dir = out(&format!("fixed-{law}"));
@@ -154,7 +159,7 @@ fn adaptive_matches_fixed_small_delta_n_with_fewer_passages() {
 
 #[test]
 fn resumed_run_equals_uninterrupted_one() {
-    let Some(fmu) = small_fmu() else { return };
+    let fmu = small_fmu();
     for (k, schedule) in [
         "kind = \"fixed\"\ndeltaN = 1000",
         "kind = \"adaptive\"\nrtol = 5e-3",
@@ -187,7 +192,7 @@ fn resumed_run_equals_uninterrupted_one() {
 
 #[test]
 fn bad_values_are_refused_with_their_key() {
-    let Some(fmu) = small_fmu() else { return };
+    let fmu = small_fmu();
     let fixed = "kind = \"fixed\"\ndeltaN = 100";
     // A value the FMU refuses (speed must be positive): named by its configuration key.
     let cfg = config(
@@ -213,7 +218,7 @@ fn bad_values_are_refused_with_their_key() {
 
 #[test]
 fn a_configuration_for_another_track_gets_its_own_fmu() {
-    let Some(fmu) = small_fmu() else { return };
+    let fmu = small_fmu();
     let other = work().join(format!("small7-{}.csv", std::process::id()));
     let mut s = String::from("sleeper,stiffness\n");
     for i in 0..7 {
@@ -246,7 +251,7 @@ fn a_configuration_for_another_track_gets_its_own_fmu() {
 
 #[test]
 fn a_study_gives_the_same_results_on_one_thread_and_on_two() {
-    let Some(fmu) = small_fmu() else { return };
+    let fmu = small_fmu();
     let cfgs = out("study-configs");
     std::fs::create_dir_all(&cfgs).unwrap();
     for (i, (law, vehicle)) in [
@@ -295,11 +300,121 @@ fn the_project_fmu_applies_delta_n_at_the_end_of_the_passage() {
     // The adaptive schedule runs a passage's dynamics once for both ΔN when splitting the
     // passage just before its end gives exactly what whole passages give (CONTRACT.md:
     // ΔN is applied at the end of the passage; steps may end mid-passage).
-    let Some(fmu) = small_fmu() else { return };
+    let fmu = small_fmu();
     let cfg = config("sato", 10_000, "kind = \"adaptive\"", "");
     let (mut st, _) = session::open_fmu(&cfg, fmu).unwrap();
     assert!(
         st.check_split().unwrap(),
         "splitting a passage changed the result"
     );
+}
+
+/// `helloWorld` from `hello_world`.
+fn camel(snake: &str) -> String {
+    let mut out = String::new();
+    let mut up = false;
+    for c in snake.chars() {
+        if c == '_' {
+            up = true;
+        } else if up {
+            out.extend(c.to_uppercase());
+            up = false;
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// Every field of `VehicleParams`, found generically (through serde), with the FMU name
+/// the contract's naming gives it: `vehicle.<field>`, or `<group>.<field>` for a nested
+/// group (`contact.hertzConstant`).
+fn vehicle_fields(p: &VehicleParams) -> Vec<(String, f64)> {
+    let mut out = Vec::new();
+    for (k, v) in serde_json::to_value(p).unwrap().as_object().unwrap() {
+        match v {
+            serde_json::Value::Object(group) => {
+                for (g, x) in group {
+                    out.push((format!("{}.{}", camel(k), camel(g)), x.as_f64().unwrap()));
+                }
+            }
+            x => out.push((format!("vehicle.{}", camel(k)), x.as_f64().unwrap())),
+        }
+    }
+    out
+}
+
+#[test]
+fn every_vehicle_parameter_of_the_preset_reaches_the_fmu() {
+    let fmu = small_fmu();
+    for (name, preset) in [
+        ("class91", VehiclePreset::Class91),
+        ("freight", VehiclePreset::Freight),
+    ] {
+        let cfg = config_for(name, "sato", 1000, "kind = \"fixed\"\ndeltaN = 1000", "");
+        let (mut st, _) = session::open_fmu(&cfg, fmu).unwrap();
+        let fields = vehicle_fields(&VehicleParams::preset(preset));
+        // Every vehicle variable the FMU has is a field of the preset ...
+        for var in st.info.vars.keys().filter(|v| v.starts_with("vehicle.")) {
+            assert!(
+                fields.iter().any(|(f, _)| f == var),
+                "the FMU's {var} is not a field of VehicleParams"
+            );
+        }
+        // ... and every field holds the preset's value after set-up.
+        for (var, want) in &fields {
+            let got = st.get_real_by_name(var).unwrap();
+            assert_eq!(
+                got, *want,
+                "{name}: the FMU holds {var} = {got}, the preset {want}"
+            );
+        }
+    }
+}
+
+#[test]
+fn first_passage_peak_forces_match_tracksettle_passage_for_each_preset() {
+    let fmu = small_fmu();
+    for vehicle in ["class91", "freight"] {
+        // One passage: ΔN = cycles, so sleepers.csv at the end holds the first passage's peaks.
+        let cfg = config_for(
+            vehicle,
+            "guerin",
+            1000,
+            "kind = \"fixed\"\ndeltaN = 1000",
+            "",
+        );
+        let dir = out(&format!("first-passage-{vehicle}"));
+        let s = session::run(&cfg, fmu, &opts(&dir)).unwrap();
+        assert!(s.complete && s.passages == 1, "{vehicle}: {s:?}");
+        let rows = read_sleepers(&dir.join("sleepers.csv")).unwrap();
+        let res = std::process::Command::new(packager())
+            .args(["passage", "--csv", "--vehicle", vehicle, "--track"])
+            .arg(small_track())
+            .output()
+            .unwrap();
+        assert!(
+            res.status.success(),
+            "tracksettle passage: {}",
+            String::from_utf8_lossy(&res.stderr)
+        );
+        let text = String::from_utf8(res.stdout).unwrap();
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = header.iter().position(|h| *h == "force_peak").unwrap();
+        let want: Vec<f64> = lines
+            .map(|l| l.split(',').nth(col).unwrap().parse().unwrap())
+            .collect();
+        assert_eq!(rows.len(), want.len(), "{vehicle}");
+        for (r, w) in rows.iter().zip(&want) {
+            let rel = (r.force_peak - w).abs() / w.abs();
+            assert!(
+                rel < 2e-3,
+                "{vehicle}, sleeper {}: the run's first-passage peak {} N, tracksettle passage {w} N ({:.3} %)",
+                r.sleeper,
+                r.force_peak,
+                rel * 100.0
+            );
+        }
+    }
 }

@@ -17,6 +17,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use crate::vehicle::{self, VehicleParams};
 use crate::{Error, Result};
 
 /// A whole run: what `tracksettle run CONFIG.toml` reads.
@@ -51,7 +52,7 @@ pub struct Config {
     pub parameters: BTreeMap<String, f64>,
 }
 
-/// Vehicle presets from the paper's Table 4.
+/// Vehicle presets from the paper's Table 4; their values are [`VehicleParams::preset`]'s.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, PartialOrd, Ord, Hash)]
 #[serde(rename_all = "lowercase")]
 pub enum VehiclePreset {
@@ -62,12 +63,12 @@ pub enum VehiclePreset {
 }
 
 impl VehiclePreset {
-    /// (speed m/s, axle load kg, unsprung mass kg), Table 4 of the paper.
-    pub fn values(self) -> (f64, f64, f64) {
-        match self {
-            VehiclePreset::Class91 => (200.0 / 3.6, 20_000.0, 1300.0),
-            VehiclePreset::Freight => (80.0 / 3.6, 22_500.0, 1350.0),
-        }
+    /// Every vehicle parameter of the preset (the one source: [`VehicleParams::preset`]).
+    pub fn params(self) -> VehicleParams {
+        VehicleParams::preset(match self {
+            VehiclePreset::Class91 => vehicle::VehiclePreset::Class91,
+            VehiclePreset::Freight => vehicle::VehiclePreset::Freight,
+        })
     }
     pub fn label(self) -> &'static str {
         match self {
@@ -77,6 +78,8 @@ impl VehiclePreset {
     }
 }
 
+/// `[vehicle]`: a preset and, optionally, any of its values replaced (keys:
+/// [`VEHICLE_FIELDS`]). The master sets every vehicle parameter on the FMU.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, rename_all = "camelCase")]
 pub struct VehicleConfig {
@@ -90,17 +93,77 @@ pub struct VehicleConfig {
     /// Unsprung mass per wheelset [kg]. Default: the preset's.
     #[serde(default)]
     pub unsprung_mass: Option<f64>,
+    // The overrides below are left out of summary.json when not given, so the files of
+    // configurations without them stay as they were.
+    /// Half the bogie frame mass [kg]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bogie_mass: Option<f64>,
+    /// Half the bogie frame pitch inertia [kg·m²]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bogie_pitch_inertia: Option<f64>,
+    /// Primary suspension stiffness per wheel [N/m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub primary_stiffness: Option<f64>,
+    /// Primary suspension damping per wheel [N·s/m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub primary_damping: Option<f64>,
+    /// Distance between the two wheels of the bogie [m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wheelbase: Option<f64>,
+    /// Hertz constant of the wheel–rail contact [N/m^1.5]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hertz_constant: Option<f64>,
+}
+
+/// One vehicle value: its `[vehicle]` key, the FMU variable it sets, and where it lives in
+/// [`VehicleConfig`] and [`VehicleParams`].
+pub struct VehicleField {
+    /// Key in `[vehicle]`.
+    pub key: &'static str,
+    /// FMU variable (CONTRACT.md names; the project's FMU for the others).
+    pub variable: &'static str,
+    pub unit: &'static str,
+    pub get: fn(&VehicleParams) -> f64,
+    pub set: fn(&mut VehicleParams, f64),
+    pub given: fn(&VehicleConfig) -> Option<f64>,
+}
+
+macro_rules! vehicle_fields {
+    ($($key:literal $var:literal $unit:literal: $cfg:ident => $($field:ident).+;)*) => {
+        /// Every field of [`VehicleParams`]: the master sets them all on the FMU.
+        pub const VEHICLE_FIELDS: &[VehicleField] = &[$(VehicleField {
+            key: $key,
+            variable: $var,
+            unit: $unit,
+            get: |p| p.$($field).+,
+            set: |p, v| p.$($field).+ = v,
+            given: |c| c.$cfg,
+        },)*];
+    };
+}
+
+vehicle_fields! {
+    "speed" "vehicle.speed" "m/s": speed => speed;
+    "axleLoad" "vehicle.axleLoad" "kg": axle_load => axle_load;
+    "unsprungMass" "vehicle.unsprungMass" "kg": unsprung_mass => unsprung_mass;
+    "bogieMass" "vehicle.bogieMass" "kg": bogie_mass => bogie_mass;
+    "bogiePitchInertia" "vehicle.bogiePitchInertia" "kg·m²": bogie_pitch_inertia => bogie_pitch_inertia;
+    "primaryStiffness" "vehicle.primaryStiffness" "N/m": primary_stiffness => primary_stiffness;
+    "primaryDamping" "vehicle.primaryDamping" "N·s/m": primary_damping => primary_damping;
+    "wheelbase" "vehicle.wheelbase" "m": wheelbase => wheelbase;
+    "hertzConstant" "contact.hertzConstant" "N/m^1.5": hertz_constant => contact.hertz_constant;
 }
 
 impl VehicleConfig {
-    /// (speed m/s, axle load kg, unsprung mass kg) after applying overrides to the preset.
-    pub fn resolved(&self) -> (f64, f64, f64) {
-        let (v, a, u) = self.preset.values();
-        (
-            self.speed.unwrap_or(v),
-            self.axle_load.unwrap_or(a),
-            self.unsprung_mass.unwrap_or(u),
-        )
+    /// Every vehicle parameter: the preset's, with the configuration's overrides on top.
+    pub fn resolved(&self) -> VehicleParams {
+        let mut p = self.preset.params();
+        for f in VEHICLE_FIELDS {
+            if let Some(v) = (f.given)(self) {
+                (f.set)(&mut p, v);
+            }
+        }
+        p
     }
 }
 
@@ -315,6 +378,12 @@ const VEHICLE: &[(&str, Kind)] = &[
     ("speed", Kind::Number),
     ("axleLoad", Kind::Number),
     ("unsprungMass", Kind::Number),
+    ("bogieMass", Kind::Number),
+    ("bogiePitchInertia", Kind::Number),
+    ("primaryStiffness", Kind::Number),
+    ("primaryDamping", Kind::Number),
+    ("wheelbase", Kind::Number),
+    ("hertzConstant", Kind::Number),
 ];
 const LAW: &[(&str, Kind)] = &[
     (
@@ -511,6 +580,29 @@ fn whole(key: &str, v: f64, lo: f64) -> Result<()> {
     }
 }
 
+/// An error of [`VehicleParams::validate`] (named by FMU variable) named by its
+/// `[vehicle]` key instead.
+fn vehicle_error(e: Error) -> Error {
+    match e {
+        Error::InvalidParameter {
+            name,
+            value,
+            expected,
+        } => {
+            let name = VEHICLE_FIELDS
+                .iter()
+                .find(|f| f.variable == name)
+                .map_or(name, |f| format!("vehicle.{}", f.key));
+            Error::InvalidParameter {
+                name,
+                value,
+                expected,
+            }
+        }
+        e => e,
+    }
+}
+
 /// A TOML error as one line: where (line and column, when the parser knows) and what.
 fn toml_error(text: &str, origin: &str, e: &toml::de::Error) -> Error {
     let what = e
@@ -613,6 +705,8 @@ impl Config {
         if let Some(u) = v.unsprung_mass {
             range("vehicle.unsprungMass", u, 1.0, 10_000.0)?;
         }
+        // The vehicle as a whole (every value's range, the body's share positive).
+        v.resolved().validate().map_err(vehicle_error)?;
         for (law, consts) in self.law.tables() {
             for (k, val) in consts {
                 check_law_constant(law, k, *val)?;

@@ -11,7 +11,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::{FmiImport, FmiStatus};
 
-use crate::master::config::{law_variable, Config};
+use crate::master::config::{law_variable, Config, VEHICLE_FIELDS};
 use crate::master::logger;
 use crate::master::stepper::{passage_pair_twice, Snapshot, Stepper};
 use crate::{Error, Result};
@@ -315,10 +315,12 @@ impl FmuStepper {
 
     /// Set the configuration's parameters, initialise the FMU and read `passageDuration`.
     pub fn initialise(&mut self, cfg: &Config) -> Result<()> {
-        let (speed, axle, unsprung) = cfg.vehicle.resolved();
-        self.set_by_name("vehicle.speed", "vehicle.speed", speed)?;
-        self.set_by_name("vehicle.axleLoad", "vehicle.axleLoad", axle)?;
-        self.set_by_name("vehicle.unsprungMass", "vehicle.unsprungMass", unsprung)?;
+        // Every vehicle parameter, not only those the configuration names: the FMU's own
+        // start values are whatever vehicle it was packaged with.
+        let vehicle = cfg.vehicle.resolved();
+        for f in VEHICLE_FIELDS {
+            self.set_by_name(&format!("vehicle.{}", f.key), f.variable, (f.get)(&vehicle))?;
+        }
         self.set_by_name("law.name", "settlement.law", f64::from(cfg.law.name.code()))?;
         for (law, table) in cfg.law.tables() {
             for (k, val) in table {
@@ -360,6 +362,15 @@ impl FmuStepper {
         self.terminated = false;
         logger::take(&name);
         Ok(())
+    }
+
+    /// Read one Real variable by its modelDescription name (e.g. a parameter after
+    /// initialisation, to check what the FMU holds).
+    pub fn get_real_by_name(&mut self, name: &str) -> Result<f64> {
+        let vr = self.info.real(name)?;
+        let mut out = [0.0];
+        self.get_reals(&[vr], &mut out, name)?;
+        Ok(out[0])
     }
 
     /// Instance name (the logger's target).
