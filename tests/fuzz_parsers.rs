@@ -11,6 +11,7 @@
 
 use proptest::prelude::*;
 use tracksettle::fmi2::package::FmuConfig;
+use tracksettle::master::config::ParamValue;
 use tracksettle::master::Config;
 use tracksettle::model::ModelParams;
 use tracksettle::settlement::{LawKind, LawParams};
@@ -277,7 +278,11 @@ proptest! {
                 prop_assert!(c.settlement_limit().is_finite() && c.settlement_limit() > 0.0);
                 let pts = c.save_points();
                 prop_assert!(pts.windows(2).all(|w| w[0] < w[1]), "{pts:?}");
-                prop_assert!(c.parameters.values().all(|v| v.is_finite()));
+                let finite = c
+                    .parameters
+                    .values()
+                    .all(|v| !matches!(v, ParamValue::Number(x) if !x.is_finite()));
+                prop_assert!(finite);
             }
             Err(e) => assert_one_line(&e, "fuzz.toml"),
         }

@@ -4,7 +4,7 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 
-use tracksettle::master::config::{Config, LawName, ScheduleConfig, VehiclePreset};
+use tracksettle::master::config::{Config, LawName, ParamValue, ScheduleConfig, VehiclePreset};
 use tracksettle::master::study::case_configs;
 
 const BASE: &str = r#"
@@ -45,7 +45,7 @@ fn base_configuration_is_accepted() {
     );
     assert_eq!(v.wheelbase, 1.8, "the freight preset's other values");
     assert_eq!(c.law.semi["sigmaU"], 1.12e6);
-    assert_eq!(c.parameters["track.padStiffness"], 2e8);
+    assert_eq!(c.parameters["track.padStiffness"], ParamValue::Number(2e8));
     assert_eq!(c.save_points(), vec![1000.0, 320000.0, 500000.0]);
 }
 
@@ -184,4 +184,88 @@ fn shipped_case_configurations_are_complete() {
     check_case("case2", &[Guerin, Sato, SemiAnalytical]);
     let checks = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/checks");
     assert_eq!(case_configs(&checks).unwrap().len(), 3);
+}
+
+#[test]
+fn parameters_that_a_configuration_key_owns_are_refused_naming_both_keys() {
+    // ([parameters] entry, the configuration key that owns the variable)
+    let cases: &[(&str, &str)] = &[
+        ("\"settlement.law\" = 3", "law.name"),
+        ("\"settlement.law\" = 0", "law.name"),
+        (
+            "\"settlement.guerin.coefficient\" = 2.0",
+            "law.guerin.coefficient",
+        ),
+        ("\"settlement.semi.sigmaU\" = 1.5e6", "law.semi.sigmaU"),
+        ("\"settlement.sato.b\" = 3", "law.sato.b"),
+        ("\"settlement.frohling.k1\" = 1.0", "law.frohling.k1"),
+        ("\"cyclesPerPassage\" = 100", "schedule"),
+        ("\"vehicle.speed\" = 30.0", "vehicle.speed"),
+        ("\"vehicle.wheelbase\" = 2.5", "vehicle.wheelbase"),
+        ("\"vehicle.bogieMass\" = 900.0", "vehicle.bogieMass"),
+        ("\"contact.hertzConstant\" = 9e10", "vehicle.hertzConstant"),
+        (
+            "\"track.irregularityScale\" = 0.0",
+            "trackParameters.irregularityScale",
+        ),
+        ("\"sleeper[3].stiffness\" = 9e7", "track"),
+    ];
+    for (entry, owner) in cases {
+        let text = BASE.replace(
+            "\"track.padStiffness\" = 2e8",
+            &format!("\"track.padStiffness\" = 2e8\n{entry}"),
+        );
+        let e = error_of(&text);
+        let variable = entry.split('"').nth(1).unwrap();
+        assert!(
+            e.contains(&format!("parameters.\"{variable}\"")) && e.contains(owner),
+            "{entry}: error {e:?} does not name both parameters.\"{variable}\" and {owner}"
+        );
+        assert_eq!(e.lines().count(), 1, "{e}");
+    }
+    // Variables no configuration key sets stay free.
+    let free = BASE.replace(
+        "\"track.padStiffness\" = 2e8",
+        "\"track.padStiffness\" = 2e8\n\"track.feedbackMode\" = 1\n\"vehicle.wings\" = 2.0",
+    );
+    Config::from_toml_str(&free, "test.toml").unwrap();
+}
+
+#[test]
+fn boolean_parameters_take_true_or_false() {
+    let text = BASE.replace(
+        "\"track.padStiffness\" = 2e8",
+        "\"track.padStiffness\" = 2e8\n\"solver.window\" = false",
+    );
+    let c = Config::from_toml_str(&text, "test.toml").unwrap();
+    assert_eq!(c.parameters["solver.window"], ParamValue::Bool(false));
+    let e = error_of(&BASE.replace("\"track.padStiffness\" = 2e8", "\"solver.window\" = \"no\""));
+    assert!(
+        e.contains("parameters.solver.window") && e.contains("true or false"),
+        "{e}"
+    );
+}
+
+#[test]
+fn vehicle_overrides_replace_the_preset_values_and_are_checked() {
+    let text = BASE.replace(
+        "speed = 20.0",
+        "speed = 20.0\nwheelbase = 2.0\nbogieMass = 700.0\nhertzConstant = 9e10",
+    );
+    let v = Config::from_toml_str(&text, "test.toml")
+        .unwrap()
+        .vehicle
+        .resolved();
+    assert_eq!((v.wheelbase, v.bogie_mass), (2.0, 700.0));
+    assert_eq!(v.contact.hertz_constant, 9e10);
+    assert_eq!(v.primary_stiffness, 2.0e6, "the rest stays the preset's");
+    for (entry, key) in [
+        ("wheelbase = 0.1", "vehicle.wheelbase"),
+        ("primaryDamping = -1.0", "vehicle.primaryDamping"),
+        ("hertzConstant = 1.0", "vehicle.hertzConstant"),
+        ("bogieMass = \"heavy\"", "vehicle.bogieMass"),
+    ] {
+        let e = error_of(&BASE.replace("speed = 20.0", &format!("speed = 20.0\n{entry}")));
+        assert!(e.contains(key), "{entry}: {e}");
+    }
 }

@@ -194,17 +194,17 @@ fn resumed_run_equals_uninterrupted_one() {
 fn bad_values_are_refused_with_their_key() {
     let fmu = small_fmu();
     let fixed = "kind = \"fixed\"\ndeltaN = 100";
-    // A value the FMU refuses (speed must be positive): named by its configuration key.
+    // A value the FMU refuses (stiffness must be positive): named by its configuration key.
     let cfg = config(
         "sato",
         1000,
         fixed,
-        "[parameters]\n\"vehicle.primaryStiffness\" = -5.0",
+        "[parameters]\n\"track.padStiffness\" = -5.0",
     );
     let e = session::run(&cfg, fmu, &opts(&out("bad-value")))
         .unwrap_err()
         .to_string();
-    assert!(e.contains("parameters.\"vehicle.primaryStiffness\""), "{e}");
+    assert!(e.contains("parameters.\"track.padStiffness\""), "{e}");
     // A variable the FMU does not have.
     let cfg = config("sato", 1000, fixed, "[parameters]\n\"vehicle.wings\" = 2.0");
     let e = session::run(&cfg, fmu, &opts(&out("bad-name")))
@@ -416,5 +416,54 @@ fn first_passage_peak_forces_match_tracksettle_passage_for_each_preset() {
                 rel * 100.0
             );
         }
+    }
+}
+
+#[test]
+fn a_boolean_variable_takes_only_true_or_false() {
+    let fmu = small_fmu();
+    let fixed = "kind = \"fixed\"\ndeltaN = 1000";
+    for value in ["0.5", "2", "1"] {
+        let cfg = config(
+            "sato",
+            1000,
+            fixed,
+            &format!("[parameters]\n\"solver.window\" = {value}"),
+        );
+        let e = match session::open_fmu(&cfg, fmu) {
+            Ok(_) => panic!("\"solver.window\" = {value} accepted"),
+            Err(e) => e.to_string(),
+        };
+        assert!(
+            e.contains("parameters.\"solver.window\"")
+                && e.contains("is a Boolean: expected true or false"),
+            "{value}: {e}"
+        );
+    }
+    // A Boolean for a Real variable.
+    let cfg = config(
+        "sato",
+        1000,
+        fixed,
+        "[parameters]\n\"track.padStiffness\" = true",
+    );
+    let e = session::open_fmu(&cfg, fmu)
+        .err()
+        .expect("accepted")
+        .to_string();
+    assert!(
+        e.contains("track.padStiffness") && e.contains("is a Real"),
+        "{e}"
+    );
+    // true and false themselves are set.
+    for value in ["true", "false"] {
+        let cfg = config(
+            "sato",
+            1000,
+            fixed,
+            &format!("[parameters]\n\"solver.window\" = {value}"),
+        );
+        let dir = out(&format!("window-{value}"));
+        assert!(session::run(&cfg, fmu, &opts(&dir)).unwrap().complete);
     }
 }

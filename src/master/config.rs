@@ -47,9 +47,64 @@ pub struct Config {
     #[serde(default)]
     pub output: OutputConfig,
     /// Any other FMU parameter, by its modelDescription name (e.g. `"track.padStiffness"`),
-    /// SI value. Checked against the FMU's variables when the run starts.
+    /// SI value, or true/false for a Boolean. Checked against the FMU's variables when the
+    /// run starts; a variable that a key of the configuration sets ([`owner`]) is refused.
     #[serde(default)]
-    pub parameters: BTreeMap<String, f64>,
+    pub parameters: BTreeMap<String, ParamValue>,
+}
+
+/// A `[parameters]` value: a number (for a Real or Integer variable) or true/false (for a
+/// Boolean one).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum ParamValue {
+    Bool(bool),
+    Number(f64),
+}
+
+impl std::fmt::Display for ParamValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParamValue::Bool(b) => write!(f, "{b}"),
+            ParamValue::Number(x) => write!(f, "{x}"),
+        }
+    }
+}
+
+/// FMU variables that a key of the configuration sets, and that key: (variable pattern,
+/// configuration key). A `*` matches any part of the name and carries over into the key.
+/// The vehicle's variables come from [`VEHICLE_FIELDS`].
+const OWNED: &[(&str, &str)] = &[
+    ("settlement.law", "law.name"),
+    ("settlement.guerin.*", "law.guerin.*"),
+    ("settlement.sato.*", "law.sato.*"),
+    ("settlement.frohling.*", "law.frohling.*"),
+    ("settlement.semi.*", "law.semi.*"),
+    // The ΔN schedule sets it before every passage.
+    ("cyclesPerPassage", "schedule"),
+    (
+        "track.irregularityScale",
+        "trackParameters.irregularityScale",
+    ),
+    // The FMU carries its track (irregularity and length too): see master::session.
+    ("sleeper[*].stiffness", "track"),
+];
+
+/// The configuration key that sets FMU variable `variable`, if one does.
+pub fn owner(variable: &str) -> Option<String> {
+    if let Some(f) = VEHICLE_FIELDS.iter().find(|f| f.variable == variable) {
+        return Some(format!("vehicle.{}", f.key));
+    }
+    OWNED
+        .iter()
+        .find_map(|(pattern, key)| match pattern.split_once('*') {
+            None => (*pattern == variable).then(|| key.to_string()),
+            Some((pre, post)) => variable
+                .strip_prefix(pre)
+                .and_then(|rest| rest.strip_suffix(post))
+                .filter(|part| !part.is_empty())
+                .map(|part| key.replace('*', part)),
+        })
 }
 
 /// Vehicle presets from the paper's Table 4; their values are [`VehicleParams::preset`]'s.
@@ -371,6 +426,8 @@ pub enum Kind {
     Table(&'static [(&'static str, Kind)]),
     /// A table of any keys, each holding a number.
     NumberMap,
+    /// A table of any keys, each holding a number or true/false.
+    ScalarMap,
 }
 
 const VEHICLE: &[(&str, Kind)] = &[
@@ -430,7 +487,7 @@ pub const SCHEMA: &[(&str, Kind)] = &[
     ("trackParameters", Kind::Table(TRACK_PARAMETERS)),
     ("schedule", Kind::Table(SCHEDULE)),
     ("output", Kind::Table(OUTPUT)),
-    ("parameters", Kind::NumberMap),
+    ("parameters", Kind::ScalarMap),
 ];
 
 fn join(prefix: &str, key: &str) -> String {
@@ -519,6 +576,19 @@ fn check_value(path: &str, v: &toml::Value, kind: Kind) -> Result<()> {
                 }
             }
             _ => return wrong("a table of numbers"),
+        },
+        Kind::ScalarMap => match v {
+            toml::Value::Table(t) => {
+                for (k, x) in t {
+                    if !(is_number(x) || x.is_bool()) {
+                        return Err(Error::input(
+                            join(path, k),
+                            format!("expected a number or true or false, found {}", type_name(x)),
+                        ));
+                    }
+                }
+            }
+            _ => return wrong("a table of numbers and booleans"),
         },
     }
     Ok(())
@@ -757,12 +827,17 @@ impl Config {
             last = *n;
         }
         for (k, val) in &self.parameters {
-            if !val.is_finite() {
-                return Err(Error::invalid(
-                    format!("parameters.\"{k}\""),
-                    val,
-                    "a finite number",
+            let key = format!("parameters.\"{k}\"");
+            if let Some(own) = owner(k) {
+                return Err(Error::input(
+                    key,
+                    format!("{k} is set by {own}: give it there, not in [parameters]"),
                 ));
+            }
+            if let ParamValue::Number(x) = val {
+                if !x.is_finite() {
+                    return Err(Error::invalid(key, x, "a finite number"));
+                }
             }
         }
         Ok(())

@@ -11,7 +11,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::{FmiImport, FmiStatus};
 
-use crate::master::config::{law_variable, Config, VEHICLE_FIELDS};
+use crate::master::config::{law_variable, Config, ParamValue, VEHICLE_FIELDS};
 use crate::master::logger;
 use crate::master::stepper::{passage_pair_twice, Snapshot, Stepper};
 use crate::{Error, Result};
@@ -260,9 +260,15 @@ impl FmuStepper {
         Ok(())
     }
 
-    /// Set one variable by name (Real, Integer or Boolean). `key` names the configuration
-    /// key in errors.
+    /// Set one Real or Integer variable by name. `key` names the configuration key in errors.
     pub fn set_by_name(&mut self, key: &str, name: &str, value: f64) -> Result<()> {
+        self.set_value(key, name, ParamValue::Number(value))
+    }
+
+    /// Set one variable by name: a number for a Real or Integer, true/false for a Boolean
+    /// (FMI 2.0.4 §2.2.7: fmi2Boolean is a type of its own). `key` names the configuration
+    /// key in errors.
+    pub fn set_value(&mut self, key: &str, name: &str, value: ParamValue) -> Result<()> {
         let v = self.info.vars.get(name).cloned().ok_or_else(|| {
             Error::invalid(
                 key,
@@ -270,29 +276,35 @@ impl FmuStepper {
                 format!("a variable of the FMU, but it has no variable named {name:?}"),
             )
         })?;
-        let r = match v.ty {
-            VarType::Real => self.inst.set_real(&[v.vr], &[value]),
-            VarType::Integer | VarType::Boolean => {
-                if value.fract() != 0.0 || value.abs() > i32::MAX as f64 {
+        let wrong_type = |what: &str| {
+            Err(Error::input(
+                format!("{key} = {value}"),
+                format!("{name} is {what}"),
+            ))
+        };
+        let r = match (v.ty, value) {
+            (VarType::Real, ParamValue::Number(x)) => self.inst.set_real(&[v.vr], &[x]),
+            (VarType::Integer, ParamValue::Number(x)) => {
+                if x.fract() != 0.0 || x.abs() > i32::MAX as f64 {
                     return Err(Error::invalid(
                         key,
                         value,
                         format!("a whole number ({name} is an Integer)"),
                     ));
                 }
-                if v.ty == VarType::Integer {
-                    self.inst.set_integer(&[v.vr], &[value as i32])
-                } else {
-                    self.inst.set_boolean(&[v.vr], &[value as i32])
-                }
+                self.inst.set_integer(&[v.vr], &[x as i32])
             }
-            VarType::Other => {
-                return Err(Error::invalid(
-                    key,
-                    value,
-                    format!("a number, but {name} is a String"),
-                ))
+            (VarType::Boolean, ParamValue::Bool(b)) => {
+                self.inst.set_boolean(&[v.vr], &[i32::from(b)])
             }
+            (VarType::Boolean, ParamValue::Number(_)) => {
+                return wrong_type("a Boolean: expected true or false")
+            }
+            (VarType::Real, ParamValue::Bool(_)) => return wrong_type("a Real: expected a number"),
+            (VarType::Integer, ParamValue::Bool(_)) => {
+                return wrong_type("an Integer: expected a whole number")
+            }
+            (VarType::Other, _) => return wrong_type("a String: the master sets no Strings"),
         };
         r.map_err(|e| {
             let msgs = logger::take(&self.name);
@@ -335,7 +347,7 @@ impl FmuStepper {
             )?;
         }
         for (name, val) in &cfg.parameters {
-            self.set_by_name(&format!("parameters.\"{name}\""), name, *val)?;
+            self.set_value(&format!("parameters.\"{name}\""), name, *val)?;
         }
         let name = self.name.clone();
         self.inst
