@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 use std::time::Duration;
 
-use tracksettle::master::config::Config;
+use tracksettle::master::config::{Config, VEHICLE_FIELDS};
 use tracksettle::master::output::{read_history, read_sleepers, OutDir};
 use tracksettle::master::runner::RunOptions;
 use tracksettle::master::session;
@@ -359,6 +359,13 @@ fn every_vehicle_parameter_of_the_preset_reaches_the_fmu() {
             assert!(
                 fields.iter().any(|(f, _)| f == var),
                 "the FMU's {var} is not a field of VehicleParams"
+            );
+        }
+        // ... the master sends every field (also those both presets share) ...
+        for (var, _) in &fields {
+            assert!(
+                VEHICLE_FIELDS.iter().any(|f| f.variable == var),
+                "the master does not set {var}"
             );
         }
         // ... and every field holds the preset's value after set-up.
