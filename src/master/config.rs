@@ -17,6 +17,7 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use crate::vehicle::{self, VehicleParams};
 use crate::{Error, Result};
 
 /// A whole run: what `tracksettle run CONFIG.toml` reads.
@@ -46,12 +47,67 @@ pub struct Config {
     #[serde(default)]
     pub output: OutputConfig,
     /// Any other FMU parameter, by its modelDescription name (e.g. `"track.padStiffness"`),
-    /// SI value. Checked against the FMU's variables when the run starts.
+    /// SI value, or true/false for a Boolean. Checked against the FMU's variables when the
+    /// run starts; a variable that a key of the configuration sets ([`owner`]) is refused.
     #[serde(default)]
-    pub parameters: BTreeMap<String, f64>,
+    pub parameters: BTreeMap<String, ParamValue>,
 }
 
-/// Vehicle presets from the paper's Table 4.
+/// A `[parameters]` value: a number (for a Real or Integer variable) or true/false (for a
+/// Boolean one).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum ParamValue {
+    Bool(bool),
+    Number(f64),
+}
+
+impl std::fmt::Display for ParamValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParamValue::Bool(b) => write!(f, "{b}"),
+            ParamValue::Number(x) => write!(f, "{x}"),
+        }
+    }
+}
+
+/// FMU variables that a key of the configuration sets, and that key: (variable pattern,
+/// configuration key). A `*` matches any part of the name and carries over into the key.
+/// The vehicle's variables come from [`VEHICLE_FIELDS`].
+const OWNED: &[(&str, &str)] = &[
+    ("settlement.law", "law.name"),
+    ("settlement.guerin.*", "law.guerin.*"),
+    ("settlement.sato.*", "law.sato.*"),
+    ("settlement.frohling.*", "law.frohling.*"),
+    ("settlement.semi.*", "law.semi.*"),
+    // The ΔN schedule sets it before every passage.
+    ("cyclesPerPassage", "schedule"),
+    (
+        "track.irregularityScale",
+        "trackParameters.irregularityScale",
+    ),
+    // The FMU carries its track (irregularity and length too): see master::session.
+    ("sleeper[*].stiffness", "track"),
+];
+
+/// The configuration key that sets FMU variable `variable`, if one does.
+pub fn owner(variable: &str) -> Option<String> {
+    if let Some(f) = VEHICLE_FIELDS.iter().find(|f| f.variable == variable) {
+        return Some(format!("vehicle.{}", f.key));
+    }
+    OWNED
+        .iter()
+        .find_map(|(pattern, key)| match pattern.split_once('*') {
+            None => (*pattern == variable).then(|| key.to_string()),
+            Some((pre, post)) => variable
+                .strip_prefix(pre)
+                .and_then(|rest| rest.strip_suffix(post))
+                .filter(|part| !part.is_empty())
+                .map(|part| key.replace('*', part)),
+        })
+}
+
+/// Vehicle presets from the paper's Table 4; their values are [`VehicleParams::preset`]'s.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, PartialOrd, Ord, Hash)]
 #[serde(rename_all = "lowercase")]
 pub enum VehiclePreset {
@@ -62,12 +118,12 @@ pub enum VehiclePreset {
 }
 
 impl VehiclePreset {
-    /// (speed m/s, axle load kg, unsprung mass kg), Table 4 of the paper.
-    pub fn values(self) -> (f64, f64, f64) {
-        match self {
-            VehiclePreset::Class91 => (200.0 / 3.6, 20_000.0, 1300.0),
-            VehiclePreset::Freight => (80.0 / 3.6, 22_500.0, 1350.0),
-        }
+    /// Every vehicle parameter of the preset (the one source: [`VehicleParams::preset`]).
+    pub fn params(self) -> VehicleParams {
+        VehicleParams::preset(match self {
+            VehiclePreset::Class91 => vehicle::VehiclePreset::Class91,
+            VehiclePreset::Freight => vehicle::VehiclePreset::Freight,
+        })
     }
     pub fn label(self) -> &'static str {
         match self {
@@ -77,6 +133,8 @@ impl VehiclePreset {
     }
 }
 
+/// `[vehicle]`: a preset and, optionally, any of its values replaced (keys:
+/// [`VEHICLE_FIELDS`]). The master sets every vehicle parameter on the FMU.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, rename_all = "camelCase")]
 pub struct VehicleConfig {
@@ -90,17 +148,77 @@ pub struct VehicleConfig {
     /// Unsprung mass per wheelset [kg]. Default: the preset's.
     #[serde(default)]
     pub unsprung_mass: Option<f64>,
+    // The overrides below are left out of summary.json when not given, so the files of
+    // configurations without them stay as they were.
+    /// Half the bogie frame mass [kg]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bogie_mass: Option<f64>,
+    /// Half the bogie frame pitch inertia [kg·m²]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bogie_pitch_inertia: Option<f64>,
+    /// Primary suspension stiffness per wheel [N/m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub primary_stiffness: Option<f64>,
+    /// Primary suspension damping per wheel [N·s/m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub primary_damping: Option<f64>,
+    /// Distance between the two wheels of the bogie [m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wheelbase: Option<f64>,
+    /// Hertz constant of the wheel–rail contact [N/m^1.5]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hertz_constant: Option<f64>,
+}
+
+/// One vehicle value: its `[vehicle]` key, the FMU variable it sets, and where it lives in
+/// [`VehicleConfig`] and [`VehicleParams`].
+pub struct VehicleField {
+    /// Key in `[vehicle]`.
+    pub key: &'static str,
+    /// FMU variable (CONTRACT.md names; the project's FMU for the others).
+    pub variable: &'static str,
+    pub unit: &'static str,
+    pub get: fn(&VehicleParams) -> f64,
+    pub set: fn(&mut VehicleParams, f64),
+    pub given: fn(&VehicleConfig) -> Option<f64>,
+}
+
+macro_rules! vehicle_fields {
+    ($($key:literal $var:literal $unit:literal: $cfg:ident => $($field:ident).+;)*) => {
+        /// Every field of [`VehicleParams`]: the master sets them all on the FMU.
+        pub const VEHICLE_FIELDS: &[VehicleField] = &[$(VehicleField {
+            key: $key,
+            variable: $var,
+            unit: $unit,
+            get: |p| p.$($field).+,
+            set: |p, v| p.$($field).+ = v,
+            given: |c| c.$cfg,
+        },)*];
+    };
+}
+
+vehicle_fields! {
+    "speed" "vehicle.speed" "m/s": speed => speed;
+    "axleLoad" "vehicle.axleLoad" "kg": axle_load => axle_load;
+    "unsprungMass" "vehicle.unsprungMass" "kg": unsprung_mass => unsprung_mass;
+    "bogieMass" "vehicle.bogieMass" "kg": bogie_mass => bogie_mass;
+    "bogiePitchInertia" "vehicle.bogiePitchInertia" "kg·m²": bogie_pitch_inertia => bogie_pitch_inertia;
+    "primaryStiffness" "vehicle.primaryStiffness" "N/m": primary_stiffness => primary_stiffness;
+    "primaryDamping" "vehicle.primaryDamping" "N·s/m": primary_damping => primary_damping;
+    "wheelbase" "vehicle.wheelbase" "m": wheelbase => wheelbase;
+    "hertzConstant" "contact.hertzConstant" "N/m^1.5": hertz_constant => contact.hertz_constant;
 }
 
 impl VehicleConfig {
-    /// (speed m/s, axle load kg, unsprung mass kg) after applying overrides to the preset.
-    pub fn resolved(&self) -> (f64, f64, f64) {
-        let (v, a, u) = self.preset.values();
-        (
-            self.speed.unwrap_or(v),
-            self.axle_load.unwrap_or(a),
-            self.unsprung_mass.unwrap_or(u),
-        )
+    /// Every vehicle parameter: the preset's, with the configuration's overrides on top.
+    pub fn resolved(&self) -> VehicleParams {
+        let mut p = self.preset.params();
+        for f in VEHICLE_FIELDS {
+            if let Some(v) = (f.given)(self) {
+                (f.set)(&mut p, v);
+            }
+        }
+        p
     }
 }
 
@@ -308,6 +426,8 @@ pub enum Kind {
     Table(&'static [(&'static str, Kind)]),
     /// A table of any keys, each holding a number.
     NumberMap,
+    /// A table of any keys, each holding a number or true/false.
+    ScalarMap,
 }
 
 const VEHICLE: &[(&str, Kind)] = &[
@@ -315,6 +435,12 @@ const VEHICLE: &[(&str, Kind)] = &[
     ("speed", Kind::Number),
     ("axleLoad", Kind::Number),
     ("unsprungMass", Kind::Number),
+    ("bogieMass", Kind::Number),
+    ("bogiePitchInertia", Kind::Number),
+    ("primaryStiffness", Kind::Number),
+    ("primaryDamping", Kind::Number),
+    ("wheelbase", Kind::Number),
+    ("hertzConstant", Kind::Number),
 ];
 const LAW: &[(&str, Kind)] = &[
     (
@@ -361,7 +487,7 @@ pub const SCHEMA: &[(&str, Kind)] = &[
     ("trackParameters", Kind::Table(TRACK_PARAMETERS)),
     ("schedule", Kind::Table(SCHEDULE)),
     ("output", Kind::Table(OUTPUT)),
-    ("parameters", Kind::NumberMap),
+    ("parameters", Kind::ScalarMap),
 ];
 
 fn join(prefix: &str, key: &str) -> String {
@@ -451,6 +577,19 @@ fn check_value(path: &str, v: &toml::Value, kind: Kind) -> Result<()> {
             }
             _ => return wrong("a table of numbers"),
         },
+        Kind::ScalarMap => match v {
+            toml::Value::Table(t) => {
+                for (k, x) in t {
+                    if !(is_number(x) || x.is_bool()) {
+                        return Err(Error::input(
+                            join(path, k),
+                            format!("expected a number or true or false, found {}", type_name(x)),
+                        ));
+                    }
+                }
+            }
+            _ => return wrong("a table of numbers and booleans"),
+        },
     }
     Ok(())
 }
@@ -508,6 +647,29 @@ fn whole(key: &str, v: f64, lo: f64) -> Result<()> {
             v,
             format!("a whole number in [{lo}, 1e12]"),
         ))
+    }
+}
+
+/// An error of [`VehicleParams::validate`] (named by FMU variable) named by its
+/// `[vehicle]` key instead.
+fn vehicle_error(e: Error) -> Error {
+    match e {
+        Error::InvalidParameter {
+            name,
+            value,
+            expected,
+        } => {
+            let name = VEHICLE_FIELDS
+                .iter()
+                .find(|f| f.variable == name)
+                .map_or(name, |f| format!("vehicle.{}", f.key));
+            Error::InvalidParameter {
+                name,
+                value,
+                expected,
+            }
+        }
+        e => e,
     }
 }
 
@@ -619,6 +781,8 @@ impl Config {
         if let Some(u) = v.unsprung_mass {
             range("vehicle.unsprungMass", u, 1.0, 10_000.0)?;
         }
+        // The vehicle as a whole (every value's range, the body's share positive).
+        v.resolved().validate().map_err(vehicle_error)?;
         for (law, consts) in self.law.tables() {
             for (k, val) in consts {
                 check_law_constant(law, k, *val)?;
@@ -669,12 +833,17 @@ impl Config {
             last = *n;
         }
         for (k, val) in &self.parameters {
-            if !val.is_finite() {
-                return Err(Error::invalid(
-                    format!("parameters.\"{k}\""),
-                    val,
-                    "a finite number",
+            let key = format!("parameters.\"{k}\"");
+            if let Some(own) = owner(k) {
+                return Err(Error::input(
+                    key,
+                    format!("{k} is set by {own}: give it there, not in [parameters]"),
                 ));
+            }
+            if let ParamValue::Number(x) = val {
+                if !x.is_finite() {
+                    return Err(Error::invalid(key, x, "a finite number"));
+                }
             }
         }
         Ok(())
