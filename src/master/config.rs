@@ -66,8 +66,14 @@ impl std::fmt::Display for ParamValue {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             ParamValue::Bool(b) => write!(f, "{b}"),
-            ParamValue::Number(x) => write!(f, "{x}"),
+            ParamValue::Number(x) => write!(f, "{}", crate::error::Num(*x)),
         }
+    }
+}
+
+impl crate::error::Shown for ParamValue {
+    fn shown(&self) -> String {
+        self.to_string()
     }
 }
 
