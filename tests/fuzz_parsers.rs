@@ -11,6 +11,7 @@
 
 use proptest::prelude::*;
 use tracksettle::fmi2::package::FmuConfig;
+use tracksettle::master::config::ParamValue;
 use tracksettle::master::Config;
 use tracksettle::model::ModelParams;
 use tracksettle::settlement::{LawKind, LawParams};
@@ -277,7 +278,11 @@ proptest! {
                 prop_assert!(c.settlement_limit().is_finite() && c.settlement_limit() > 0.0);
                 let pts = c.save_points();
                 prop_assert!(pts.windows(2).all(|w| w[0] < w[1]), "{pts:?}");
-                prop_assert!(c.parameters.values().all(|v| v.is_finite()));
+                let finite = c
+                    .parameters
+                    .values()
+                    .all(|v| !matches!(v, ParamValue::Number(x) if !x.is_finite()));
+                prop_assert!(finite);
             }
             Err(e) => assert_one_line(&e, "fuzz.toml"),
         }
@@ -319,6 +324,7 @@ fn model_json() -> String {
                 law: LawKind::Guerin,
                 law_params: LawParams::default(),
                 solver: Default::default(),
+                continue_after_failure: false,
             },
         )
         .to_json()
@@ -365,4 +371,58 @@ fn the_valid_inputs_are_accepted() {
     let p = Irregularity::from_csv_text("x,irregularity\n0,0\n0.5,1e-3\n1,0\n", "p.csv").unwrap();
     assert_eq!(p.values.len(), 3);
     assert!(FmuConfig::from_json(&model_json(), "model.json").is_ok());
+}
+
+#[test]
+fn profiles_read_alike_with_a_bom_or_any_line_ending_and_refuse_extra_fields() {
+    let lf = "# profile\nx,irregularity\n0,0\n0.5,1e-3\n1,0\n";
+    let reference = Irregularity::from_csv_text(lf, "p.csv").unwrap();
+    for text in [
+        format!("\u{feff}{lf}"),
+        lf.replace('\n', "\r\n"),
+        lf.replace('\n', "\r"),
+    ] {
+        let p = Irregularity::from_csv_text(&text, "p.csv").unwrap();
+        assert_eq!(p.values, reference.values, "{text:?}");
+        assert_eq!((p.x0, p.spacing), (reference.x0, reference.spacing));
+    }
+    let e = Irregularity::from_csv_text("x,irregularity\r0,0\r0.5,1e-3,7\r1,0\r", "p.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("line 3") && e.contains("expected 2"), "{e}");
+    let e = Irregularity::from_csv_text("x,irregularity,z\n0,0,0\n1,0,0\n", "p.csv")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("line 1") && e.contains("x,irregularity"), "{e}");
+}
+
+/// The packager's ELF check: the crate's own cdylib passes; truncations and corrupted
+/// headers of it are refused (never a panic, never an endless loop).
+#[test]
+fn the_fmu_binary_check_accepts_the_cdylib_and_refuses_damage() {
+    use tracksettle_fmu::elf::check_fmu_binary;
+    let exe = std::env::current_exe().unwrap();
+    let so = std::fs::read(
+        exe.parent()
+            .unwrap()
+            .parent()
+            .unwrap()
+            .join("libtracksettle.so"),
+    )
+    .expect("libtracksettle.so (cargo builds it with the tests)");
+    check_fmu_binary(&so).unwrap();
+    for cut in (0..so.len()).step_by(so.len() / 97 + 1) {
+        if cut < so.len() / 2 {
+            assert!(check_fmu_binary(&so[..cut]).is_err(), "cut at {cut}");
+        } else {
+            let _ = check_fmu_binary(&so[..cut]);
+        }
+    }
+    for at in 0..64 {
+        for v in [0u8, 0xff, 0x7f] {
+            let mut b = so.clone();
+            b[at] = v;
+            let _ = check_fmu_binary(&b);
+        }
+    }
 }

@@ -3,10 +3,10 @@
 //! names and ranges are the FMU's: tests/master_fmu.rs checks them against its
 //! modelDescription.)
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
-use tracksettle::master::config::{Config, LawName, ScheduleConfig, VehiclePreset};
+use tracksettle::master::config::{Config, LawName, ParamValue, ScheduleConfig, VehiclePreset};
 use tracksettle::master::study::case_configs;
 
 const BASE: &str = r#"
@@ -30,6 +30,23 @@ saveAt = [1000, 320000]
 "track.padStiffness" = 2e8
 "#;
 
+/// A preset's values as the project's FMU ships them (resources/vehicles/<preset>.json).
+fn preset_values(preset: tracksettle::vehicle::VehiclePreset) -> BTreeMap<String, f64> {
+    let (config, _) = tracksettle_fmu::package::config_for("case1", "class91", 4, None).unwrap();
+    tracksettle_fmu::package::preset_variables(&config.params, preset)
+}
+
+/// The vehicle a configuration runs (FMU variable, value), the freight preset beneath it.
+fn freight_vehicle(c: &Config) -> BTreeMap<&'static str, f64> {
+    let preset = preset_values(tracksettle::vehicle::VehiclePreset::Freight);
+    c.vehicle
+        .resolved(&preset, "freight.json")
+        .unwrap()
+        .into_iter()
+        .map(|(f, v)| (f.variable, v))
+        .collect()
+}
+
 fn error_of(text: &str) -> String {
     match Config::from_toml_str(text, "test.toml") {
         Ok(_) => panic!("accepted:\n{text}"),
@@ -40,9 +57,21 @@ fn error_of(text: &str) -> String {
 #[test]
 fn base_configuration_is_accepted() {
     let c = Config::from_toml_str(BASE, "test.toml").unwrap();
-    assert_eq!(c.vehicle.resolved(), (20.0, 22_500.0, 1350.0));
+    let v = freight_vehicle(&c);
+    assert_eq!(
+        (
+            v["vehicle.speed"],
+            v["vehicle.axleLoad"],
+            v["vehicle.unsprungMass"]
+        ),
+        (20.0, 22_500.0, 1350.0)
+    );
+    assert_eq!(
+        v["vehicle.wheelbase"], 1.8,
+        "the freight preset's other values"
+    );
     assert_eq!(c.law.semi["sigmaU"], 1.12e6);
-    assert_eq!(c.parameters["track.padStiffness"], 2e8);
+    assert_eq!(c.parameters["track.padStiffness"], ParamValue::Number(2e8));
     assert_eq!(c.save_points(), vec![1000.0, 320000.0, 500000.0]);
 }
 
@@ -164,4 +193,99 @@ fn shipped_case_configurations_are_complete() {
     check_case("case2", &[Guerin, Sato, SemiAnalytical]);
     let checks = Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/checks");
     assert_eq!(case_configs(&checks).unwrap().len(), 3);
+}
+
+#[test]
+fn parameters_that_a_configuration_key_owns_are_refused_naming_both_keys() {
+    // ([parameters] entry, the configuration key that owns the variable)
+    let cases: &[(&str, &str)] = &[
+        ("\"settlement.law\" = 3", "law.name"),
+        ("\"settlement.law\" = 0", "law.name"),
+        (
+            "\"settlement.guerin.coefficient\" = 2.0",
+            "law.guerin.coefficient",
+        ),
+        ("\"settlement.semi.sigmaU\" = 1.5e6", "law.semi.sigmaU"),
+        ("\"settlement.sato.b\" = 3", "law.sato.b"),
+        ("\"settlement.frohling.k1\" = 1.0", "law.frohling.k1"),
+        ("\"cyclesPerPassage\" = 100", "schedule"),
+        ("\"vehicle.speed\" = 30.0", "vehicle.speed"),
+        ("\"vehicle.wheelbase\" = 2.5", "vehicle.wheelbase"),
+        ("\"vehicle.bogieMass\" = 900.0", "vehicle.bogieMass"),
+        ("\"contact.hertzConstant\" = 9e10", "vehicle.hertzConstant"),
+        (
+            "\"track.irregularityScale\" = 0.0",
+            "trackParameters.irregularityScale",
+        ),
+        ("\"sleeper[3].stiffness\" = 9e7", "track"),
+    ];
+    for (entry, owner) in cases {
+        let text = BASE.replace(
+            "\"track.padStiffness\" = 2e8",
+            &format!("\"track.padStiffness\" = 2e8\n{entry}"),
+        );
+        let e = error_of(&text);
+        let variable = entry.split('"').nth(1).unwrap();
+        assert!(
+            e.contains(&format!("parameters.\"{variable}\"")) && e.contains(owner),
+            "{entry}: error {e:?} does not name both parameters.\"{variable}\" and {owner}"
+        );
+        assert_eq!(e.lines().count(), 1, "{e}");
+    }
+    // Variables no configuration key sets stay free.
+    let free = BASE.replace(
+        "\"track.padStiffness\" = 2e8",
+        "\"track.padStiffness\" = 2e8\n\"track.feedbackMode\" = 1\n\"vehicle.wings\" = 2.0",
+    );
+    Config::from_toml_str(&free, "test.toml").unwrap();
+}
+
+#[test]
+fn boolean_parameters_take_true_or_false() {
+    let text = BASE.replace(
+        "\"track.padStiffness\" = 2e8",
+        "\"track.padStiffness\" = 2e8\n\"solver.window\" = false",
+    );
+    let c = Config::from_toml_str(&text, "test.toml").unwrap();
+    assert_eq!(c.parameters["solver.window"], ParamValue::Bool(false));
+    let e = error_of(&BASE.replace("\"track.padStiffness\" = 2e8", "\"solver.window\" = \"no\""));
+    assert!(
+        e.contains("parameters.solver.window") && e.contains("true or false"),
+        "{e}"
+    );
+}
+
+#[test]
+fn vehicle_overrides_replace_the_preset_values_and_are_checked() {
+    let text = BASE.replace(
+        "speed = 20.0",
+        "speed = 20.0\nwheelbase = 2.0\nbogieMass = 700.0\nhertzConstant = 9e10",
+    );
+    let v = freight_vehicle(&Config::from_toml_str(&text, "test.toml").unwrap());
+    assert_eq!(
+        (v["vehicle.wheelbase"], v["vehicle.bogieMass"]),
+        (2.0, 700.0)
+    );
+    assert_eq!(v["contact.hertzConstant"], 9e10);
+    assert_eq!(
+        v["vehicle.primaryStiffness"], 2.0e6,
+        "the rest stays the preset's"
+    );
+    // A value that is no number is refused here; values out of the model's range by the
+    // FMU when the master sets them (tests/master_fmu.rs), both naming the key.
+    let e = error_of(&BASE.replace("speed = 20.0", "speed = 20.0\nbogieMass = \"heavy\""));
+    assert!(e.contains("vehicle.bogieMass"), "{e}");
+    // A preset file without a vehicle parameter is refused naming the file and the variable.
+    let mut short = preset_values(tracksettle::vehicle::VehiclePreset::Freight);
+    short.remove("vehicle.wheelbase");
+    let e = Config::from_toml_str(BASE, "test.toml")
+        .unwrap()
+        .vehicle
+        .resolved(&short, "freight.json")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("freight.json") && e.contains("vehicle.wheelbase"),
+        "{e}"
+    );
 }

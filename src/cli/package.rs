@@ -3,7 +3,7 @@
 //! co-simulation model run natively (no FMU), for comparisons against the FMU.
 
 use std::io::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use tracksettle::fmi2::package::{self, FmuConfig};
 use tracksettle::fmi2::vars::{self, VarTable};
@@ -21,7 +21,8 @@ pub struct ModelSource {
     #[arg(long, default_value = "class91")]
     pub vehicle: String,
     /// Default settlement law (settlement.law start value), 0..5.
-    #[arg(long, default_value_t = 4)]
+    // A negative number is this option's value (`--law -1` as `--law=-1`), refused in range.
+    #[arg(long, default_value_t = 4, allow_negative_numbers = true)]
     pub law: i64,
     /// Default track.irregularityScale.
     #[arg(long)]
@@ -102,7 +103,26 @@ pub(crate) fn default_binary() -> Result<PathBuf> {
     })
 }
 
+/// Refuse an output path that is one of the inputs (`flag` names it): writing would
+/// destroy it.
+fn refuse_overwriting(output: &Path, flag: &str, input: &Path) -> Result<()> {
+    let same = match (std::fs::canonicalize(output), std::fs::canonicalize(input)) {
+        (Ok(o), Ok(i)) => o == i,
+        _ => false,
+    };
+    if same {
+        return Err(Error::input(
+            output.display(),
+            format!("is the {flag} input: choose another output path (-o)"),
+        ));
+    }
+    Ok(())
+}
+
 pub fn run(a: PackageArgs) -> Result<()> {
+    if !matches!(a.source.track.as_str(), "case1" | "case2") {
+        refuse_overwriting(&a.output, "--track", Path::new(&a.source.track))?;
+    }
     let (config, (track_name, track_bytes)) = config_and_track_file(&a.source)?;
     if a.model_description_only {
         let md = config.model_description()?;
@@ -120,6 +140,7 @@ pub fn run(a: PackageArgs) -> Result<()> {
         Some(b) => b,
         None => default_binary()?,
     };
+    refuse_overwriting(&a.output, "--binary", &binary)?;
     package::package_fmu(&a.output, &config, (track_name, track_bytes), &binary)?;
     let size = std::fs::metadata(&a.output).map(|m| m.len()).unwrap_or(0);
     println!(

@@ -1,8 +1,9 @@
 //! Every function of the FMI 2.0 Co-Simulation API (`fmi2Functions.h`), exported unmangled
 //! from the cdylib (and callable from Rust through the rlib, which the tests do).
 //!
-//! Every entry point: (1) checks the instance pointer (NULL or not a live instance →
-//! fmi2Error); (2) checks the state machine ([`super::machine`]; an illegal call logs
+//! Every entry point: (1) checks the instance pointer against the registry of live
+//! instances (NULL, freed or never returned by fmi2Instantiate → fmi2Error, without reading
+//! the memory it points to); (2) checks the state machine ([`super::machine`]; an illegal call logs
 //! "fmi2X: Illegal call sequence." and returns fmi2Error without changing anything);
 //! (3) runs its body inside `catch_unwind`, so a panic never crosses into C: it is logged,
 //! the instance goes to state Error (recoverable by fmi2Reset or fmi2SetFMUstate) and
@@ -12,22 +13,26 @@
 //! # Safety
 //! These functions are called by an FMI master with the pointers FMI 2.0 prescribes: an
 //! instance returned by [`fmi2Instantiate`] and not yet freed, arrays of at least the
-//! given length, NUL-terminated strings. NULL pointers are detected and refused; other
-//! invalid pointers cannot be detected.
+//! given length, NUL-terminated strings. NULL pointers are detected and refused, and so
+//! are instance pointers that are not live; other invalid pointers (arrays shorter than
+//! their length, …) cannot be detected.
 #![allow(non_snake_case, clippy::missing_safety_doc)]
 
+use std::collections::BTreeSet;
 use std::ffi::{c_char, CStr};
 use std::fmt::Display;
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::{Mutex, MutexGuard};
 
 use super::ffi::*;
-use super::instance::{Instance, Log, INSTANCE_MAGIC};
+use super::instance::{Instance, Log};
 use super::machine::{Func, State};
 use super::package::FmuConfig;
 use super::resources::{own_resources_dir, resource_dir};
 use super::snapshot::{self, FmuStateData};
-use super::vars::{self, Value, VarTable, VarType, Variable};
-use crate::model::StepOutcome;
+use super::vars::{self, Causality, Value, VarTable, VarType, Variable};
+use crate::error::Num;
+use crate::model::{check_time_resolves, StepOutcome};
 
 /// The longest communication step, in passages (a guard against a master passing a step of,
 /// say, 1e300 s, which would never return).
@@ -48,16 +53,20 @@ fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
+/// The addresses of the live instances: returned by fmi2Instantiate, not yet freed by
+/// fmi2FreeInstance. A pointer is looked up here before it is dereferenced, so a freed,
+/// foreign or garbage pointer is refused without reading its memory. (A new instance may
+/// get the address of a freed one: it is then live again.)
+static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
+
+fn live() -> MutexGuard<'static, BTreeSet<usize>> {
+    // The set is always consistent (insert and remove cannot panic half-way).
+    LIVE.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// The live instance behind `c`, if it is one.
-unsafe fn instance_ptr(c: fmi2Component) -> Option<*mut Instance> {
-    if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Instance>()) {
-        return None;
-    }
-    let p = c as *mut Instance;
-    if (*p).magic != INSTANCE_MAGIC {
-        return None;
-    }
-    Some(p)
+fn instance_ptr(c: fmi2Component) -> Option<*mut Instance> {
+    live().contains(&(c as usize)).then_some(c as *mut Instance)
 }
 
 /// Log `e` as the error of `func` and return fmi2Error.
@@ -72,7 +81,7 @@ fn guarded(
     func: Func,
     body: impl FnOnce(&mut Instance) -> Fmi2Status,
 ) -> Fmi2Status {
-    let Some(ptr) = (unsafe { instance_ptr(c) }) else {
+    let Some(ptr) = instance_ptr(c) else {
         return Fmi2Status::Error;
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {
@@ -157,24 +166,49 @@ fn lookup<'a>(
 }
 
 /// In InitializationMode the engine is built on demand so that outputs and calculated
-/// parameters can be read.
-fn prepare_for_get(inst: &mut Instance, func: Func) -> Result<(), Fmi2Status> {
+/// parameters can be read. When it cannot be built (a cross-check fails), the error is
+/// returned here and only the variables that need the engine are refused: what was set
+/// (parameters, inputs) still reads back.
+fn prepare_for_get(inst: &mut Instance) -> Option<crate::error::Error> {
     if inst.state == State::InitializationMode {
-        if let Err(e) = inst.model.prepare() {
-            return Err(fail(inst, func, e));
-        }
+        inst.model.prepare().err()
+    } else {
+        None
     }
-    Ok(())
 }
 
-/// The value-reference array, after checking that neither array is NULL.
-unsafe fn arrays<'a, T>(
+/// `var` cannot be read because the engine could not be built (`why`)?
+fn unreadable(
+    inst: &Instance,
+    func: Func,
+    var: &Variable,
+    why: Option<&crate::error::Error>,
+) -> Option<Fmi2Status> {
+    let e = why?;
+    matches!(var.causality, Causality::Output | Causality::CalculatedParameter).then(|| {
+        fail(
+            inst,
+            func,
+            format!(
+                "{} cannot be computed: the model cannot be built from the parameters set ({e}); parameters and inputs read back as set",
+                var.name
+            ),
+        )
+    })
+}
+
+/// Refuse a NULL `vr[]` or `value[]`. The arrays are then read element by element as the
+/// value references are checked (never made into slices of `nvr` elements or copied into
+/// `nvr`-sized buffers): a wrong, huge `nvr` stops at the first bad value reference instead
+/// of making the FMU allocate or read far ahead. FMI 2.0 allows a value reference to
+/// repeat, so `nvr` itself has no upper bound.
+fn non_null<T>(
     inst: &Instance,
     func: Func,
     vr: *const fmi2ValueReference,
     nvr: usize,
     value: *const T,
-) -> Result<&'a [fmi2ValueReference], Fmi2Status> {
+) -> Result<(), Fmi2Status> {
     if vr.is_null() || value.is_null() {
         return Err(fail(
             inst,
@@ -182,7 +216,7 @@ unsafe fn arrays<'a, T>(
             format!("vr[] or value[] is NULL with nvr = {nvr}"),
         ));
     }
-    Ok(std::slice::from_raw_parts(vr, nvr))
+    Ok(())
 }
 
 // ---------------------------------------------------------------------------------------
@@ -288,7 +322,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 dir.display()
             )
         });
-        Box::into_raw(inst) as fmi2Component
+        let c = Box::into_raw(inst) as fmi2Component;
+        live().insert(c as usize);
+        c
     }));
     result.unwrap_or_else(|p| {
         // A panic while instantiating (e.g. resources/model.json holding a value the
@@ -309,15 +345,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    let Some(ptr) = instance_ptr(c) else {
+    // Unregistered first: from here on the pointer is refused like any unknown one.
+    if c.is_null() || !live().remove(&(c as usize)) {
         return;
-    };
+    }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let mut inst = Box::from_raw(ptr);
+        let mut inst = Box::from_raw(c as *mut Instance);
         for addr in inst.fmu_states.drain() {
             drop(Box::from_raw(addr as *mut FmuStateData));
         }
-        inst.magic = 0;
         drop(inst);
     }));
 }
@@ -377,7 +413,10 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
             return fail(
                 inst,
                 Func::SetupExperiment,
-                format!("startTime = {startTime} is out of range: expected a finite time [s]"),
+                format!(
+                    "startTime = {} is out of range: expected a finite time [s]",
+                    Num(startTime)
+                ),
             );
         }
         let stop = if stopTimeDefined != FMI2_FALSE {
@@ -385,13 +424,23 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
                 return fail(
                     inst,
                     Func::SetupExperiment,
-                    format!("stopTime = {stopTime} is out of range: expected a finite time >= startTime = {startTime} [s]"),
+                    format!("stopTime = {} is out of range: expected a finite time >= startTime = {} [s]", Num(stopTime), Num(startTime)),
                 );
             }
             Some(stopTime)
         } else {
             None
         };
+        // A first check against the target step (dt <= solver.timeStep, so a time refused
+        // here is refused at fmi2ExitInitializationMode too, with the actual dt).
+        let time_step = inst.model.params().solver.time_step;
+        for (name, t) in [("startTime", Some(startTime)), ("stopTime", stop)] {
+            if let Some(t) = t {
+                if let Err(e) = check_time_resolves(name, t, time_step) {
+                    return fail(inst, Func::SetupExperiment, e);
+                }
+            }
+        }
         inst.start_time = startTime;
         inst.stop_time = stop;
         inst.time = startTime;
@@ -410,14 +459,21 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> Fmi2St
 #[no_mangle]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> Fmi2Status {
     guarded(c, Func::ExitInitializationMode, |inst| {
-        match inst.model.initialize(inst.start_time) {
+        let initialized =
+            inst.model
+                .initialize(inst.start_time)
+                .and_then(|()| match inst.stop_time {
+                    Some(stop) => check_time_resolves("stopTime", stop, inst.model.passage_dt()),
+                    None => Ok(()),
+                });
+        match initialized {
         Ok(()) => {
             inst.state = State::StepComplete;
             inst.time = inst.start_time;
             inst.last_successful_time = inst.start_time;
             inst.last_step_status = Fmi2Status::OK;
             let d = inst.model.passage_duration_if_built().unwrap_or(f64::NAN);
-            inst.log.event(|| format!("fmi2ExitInitializationMode: passageDuration = {d} s"));
+            inst.log.event(|| format!("fmi2ExitInitializationMode: passageDuration = {} s", Num(d)));
             Fmi2Status::OK
         }
         Err(e) => fail(inst, Func::ExitInitializationMode, format!("{e}; the instance stays in InitializationMode, correct the value and call again")),
@@ -455,8 +511,9 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Fmi2Status {
 // Getters and setters
 // ---------------------------------------------------------------------------------------
 
-/// The common part of fmi2GetReal/Integer/Boolean: check the arrays and the value
-/// references, bring the model up to date in InitializationMode, then read each value.
+/// The common part of fmi2GetReal/Integer/Boolean: check the arrays, bring the model up to
+/// date in InitializationMode ([`prepare_for_get`]), then check each value reference and
+/// write its value.
 unsafe fn get_values<T>(
     c: fmi2Component,
     func: Func,
@@ -470,19 +527,19 @@ unsafe fn get_values<T>(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, func, vr, nvr, value as *const T) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        if let Err(s) = prepare_for_get(inst, func) {
+        if let Err(s) = non_null(inst, func, vr, nvr, value as *const T) {
             return s;
         }
-        let out = std::slice::from_raw_parts_mut(value, nvr);
-        for (k, &r) in vrs.iter().enumerate() {
-            match lookup(&inst.table, &inst.log, func, r, ty) {
-                Ok(v) => out[k] = read(inst, v.id),
+        let unbuilt = prepare_for_get(inst);
+        for k in 0..nvr {
+            let v = match lookup(&inst.table, &inst.log, func, *vr.add(k), ty) {
+                Ok(v) => v,
                 Err(s) => return s,
+            };
+            if let Some(s) = unreadable(inst, func, v, unbuilt.as_ref()) {
+                return s;
             }
+            *value.add(k) = read(inst, v.id);
         }
         Fmi2Status::OK
     })
@@ -548,76 +605,97 @@ pub unsafe extern "C" fn fmi2GetString(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value as *const fmi2String) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        match vrs.first() {
-            Some(&r) => match lookup(&inst.table, &inst.log, F, r, "String") {
-                Ok(_) => Fmi2Status::OK,
-                Err(s) => s,
-            },
-            None => Fmi2Status::OK,
+        if let Err(s) = non_null(inst, F, vr, nvr, value as *const fmi2String) {
+            return s;
+        }
+        match lookup(&inst.table, &inst.log, F, *vr, "String") {
+            Ok(_) => Fmi2Status::OK,
+            Err(s) => s,
         }
     })
 }
 
 /// The common part of the fmi2Set* functions: check every value first (type, causality and
 /// variability against the state, range), then apply them all, so a refused call changes
-/// nothing.
-fn set_values(
-    inst: &mut Instance,
+/// nothing. `value(k)` reads value[k]; it is called only after vr[k] was found valid.
+unsafe fn set_values(
+    c: fmi2Component,
     func: Func,
-    vrs: &[fmi2ValueReference],
-    values: &[Value],
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const impl Copy,
     ty: &str,
+    to_value: impl Fn(usize) -> Value,
 ) -> Fmi2Status {
-    let stepping = inst.state == State::StepComplete;
-    let mut chosen = Vec::with_capacity(vrs.len());
-    for (&r, &value) in vrs.iter().zip(values) {
-        let var = match lookup(&inst.table, &inst.log, func, r, ty) {
-            Ok(v) => v,
-            Err(s) => return s,
-        };
-        if !var.settable_before_init() {
-            return fail(
-                inst,
-                func,
-                format!(
-                    "{} (value reference {r}) is a{} {} and cannot be set",
-                    var.name,
-                    if var.causality.as_str().starts_with('o') {
-                        "n"
-                    } else {
-                        ""
-                    },
-                    var.causality.as_str()
-                ),
-            );
+    guarded(c, func, |inst| {
+        if nvr == 0 {
+            return Fmi2Status::OK;
         }
-        if stepping && !var.settable_while_stepping() {
-            return fail(
-                inst,
-                func,
-                format!(
-                    "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (or after fmi2Reset); while stepping only inputs and vehicle.speed (tunable) can be set",
-                    var.name
-                ),
-            );
+        if let Err(s) = non_null(inst, func, vr, nvr, value) {
+            return s;
         }
-        if let Err(e) = vars::check(var, value) {
-            return fail(inst, func, e);
+        for k in 0..nvr {
+            if let Err(s) = check_settable(inst, func, *vr.add(k), to_value(k), ty) {
+                return s;
+            }
         }
-        chosen.push((var.clone(), value));
+        for k in 0..nvr {
+            let (r, value) = (*vr.add(k), to_value(k));
+            let Some(var) = inst.table.get(r) else {
+                return fail(
+                    inst,
+                    func,
+                    format!(
+                        "internal error: value reference {r} was checked but is not in the table"
+                    ),
+                );
+            };
+            if let Err(e) = vars::set(&inst.table, &mut inst.model, var, value) {
+                return fail(inst, func, e);
+            }
+            inst.log
+                .event(|| format!("{}: {} = {value:?}", func.c_name(), var.name));
+        }
+        Fmi2Status::OK
+    })
+}
+
+/// May `value` be set to the variable with reference `r` now? (Logs why not.)
+fn check_settable(
+    inst: &Instance,
+    func: Func,
+    r: fmi2ValueReference,
+    value: Value,
+    ty: &str,
+) -> Result<(), Fmi2Status> {
+    let var = lookup(&inst.table, &inst.log, func, r, ty)?;
+    if !var.settable_before_init() {
+        return Err(fail(
+            inst,
+            func,
+            format!(
+                "{} (value reference {r}) is a{} {} and cannot be set",
+                var.name,
+                if var.causality.as_str().starts_with('o') {
+                    "n"
+                } else {
+                    ""
+                },
+                var.causality.as_str()
+            ),
+        ));
     }
-    for (var, value) in chosen {
-        if let Err(e) = vars::set(&inst.table, &mut inst.model, &var, value) {
-            return fail(inst, func, e);
-        }
-        inst.log
-            .event(|| format!("{}: {} = {value:?}", func.c_name(), var.name));
+    if inst.state == State::StepComplete && !var.settable_while_stepping() {
+        return Err(fail(
+            inst,
+            func,
+            format!(
+                "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode (or after fmi2Reset); while stepping only inputs and vehicle.speed (tunable) can be set",
+                var.name
+            ),
+        ));
     }
-    Fmi2Status::OK
+    vars::check(var, value).map_err(|e| fail(inst, func, e))
 }
 
 #[no_mangle]
@@ -627,20 +705,8 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> Fmi2Status {
-    const F: Func = Func::SetReal;
-    guarded(c, F, |inst| {
-        if nvr == 0 {
-            return Fmi2Status::OK;
-        }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
-            .iter()
-            .map(|x| Value::Real(*x))
-            .collect();
-        set_values(inst, F, vrs, &values, "Real")
+    set_values(c, Func::SetReal, vr, nvr, value, "Real", |k| {
+        Value::Real(*value.add(k))
     })
 }
 
@@ -651,20 +717,8 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> Fmi2Status {
-    const F: Func = Func::SetInteger;
-    guarded(c, F, |inst| {
-        if nvr == 0 {
-            return Fmi2Status::OK;
-        }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
-            .iter()
-            .map(|x| Value::Integer(*x))
-            .collect();
-        set_values(inst, F, vrs, &values, "Integer")
+    set_values(c, Func::SetInteger, vr, nvr, value, "Integer", |k| {
+        Value::Integer(*value.add(k))
     })
 }
 
@@ -675,20 +729,8 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> Fmi2Status {
-    const F: Func = Func::SetBoolean;
-    guarded(c, F, |inst| {
-        if nvr == 0 {
-            return Fmi2Status::OK;
-        }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        let values: Vec<Value> = std::slice::from_raw_parts(value, nvr)
-            .iter()
-            .map(|x| Value::Boolean(*x != FMI2_FALSE))
-            .collect();
-        set_values(inst, F, vrs, &values, "Boolean")
+    set_values(c, Func::SetBoolean, vr, nvr, value, "Boolean", |k| {
+        Value::Boolean(*value.add(k) != FMI2_FALSE)
     })
 }
 
@@ -704,11 +746,10 @@ pub unsafe extern "C" fn fmi2SetString(
         if nvr == 0 {
             return Fmi2Status::OK;
         }
-        let vrs = match arrays(inst, F, vr, nvr, value) {
-            Ok(a) => a,
-            Err(s) => return s,
-        };
-        match lookup(&inst.table, &inst.log, F, vrs[0], "String") {
+        if let Err(s) = non_null(inst, F, vr, nvr, value) {
+            return s;
+        }
+        match lookup(&inst.table, &inst.log, F, *vr, "String") {
             Ok(_) => Fmi2Status::OK,
             Err(s) => s,
         }
@@ -785,7 +826,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         }
         let data = state_data(inst);
         inst.log
-            .event(|| format!("fmi2GetFMUstate at t = {}", data.time));
+            .event(|| format!("fmi2GetFMUstate at t = {}", Num(data.time)));
         store_state(inst, F, FMUstate, data)
     })
 }
@@ -811,7 +852,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstat
         inst.log.event(|| {
             format!(
                 "fmi2SetFMUstate: back to t = {} ({})",
-                data.time,
+                Num(data.time),
                 data.machine.name()
             )
         });
@@ -1010,15 +1051,19 @@ pub unsafe extern "C" fn fmi2DoStep(
                 inst,
                 F,
                 format!(
-                    "communicationStepSize = {h} is out of range: expected a finite number > 0 [s]"
+                    "communicationStepSize = {} is out of range: expected a finite number > 0 [s]",
+                    Num(h)
                 ),
             );
         }
-        if !t.is_finite() || (t - inst.time).abs() > time_tolerance(inst.time) {
+        // Masters round time their own way: a point within the step-end tolerance of the
+        // FMU's time is the FMU's time (docs/fmu.md, "Time keeping"), adopted below.
+        let tol = inst.model.time_tolerance();
+        if !t.is_finite() || (t - inst.time).abs() > tol {
             return fail(
                 inst,
                 F,
-                format!("currentCommunicationPoint = {t} is out of range: expected the FMU's time {} [s]", inst.time),
+                format!("currentCommunicationPoint = {} is out of range: expected the FMU's time {} within {tol:e} [s]", Num(t), Num(inst.time)),
             );
         }
         if let Some(d) = inst.model.passage_duration_if_built() {
@@ -1027,7 +1072,9 @@ pub unsafe extern "C" fn fmi2DoStep(
                     inst,
                     F,
                     format!(
-                        "communicationStepSize = {h} is out of range: expected at most {MAX_PASSAGES_PER_STEP:e} passages of {d} s per step (a step of {:e} passages would not return in reasonable time)",
+                        "communicationStepSize = {} is out of range: expected at most {MAX_PASSAGES_PER_STEP:e} passages of {} s per step (a step of {:e} passages would not return in reasonable time)",
+                        Num(h),
+                        Num(d),
                         h / d
                     ),
                 );
@@ -1039,13 +1086,16 @@ pub unsafe extern "C" fn fmi2DoStep(
                 return fail(
                     inst,
                     F,
-                    format!("currentCommunicationPoint + communicationStepSize = {} is out of range: expected at most stopTime = {stop} [s] (fmi2SetupExperiment)", t + h),
+                    format!("currentCommunicationPoint + communicationStepSize = {} is out of range: expected at most stopTime = {} [s] (fmi2SetupExperiment)", Num(t + h), Num(stop)),
                 );
             }
         }
+        if let Err(e) = inst.model.adopt_time(t) {
+            return fail(inst, F, e);
+        }
         let passages_before = inst.model.progress().passages;
         let out_of_range_before = inst.model.out_of_range_sleepers();
-        match inst.model.advance_to(t + h) {
+        match advance_reporting_failures(inst, t + h) {
             Ok(StepOutcome::Completed) => {
                 inst.time = t + h;
                 inst.last_successful_time = inst.time;
@@ -1056,9 +1106,9 @@ pub unsafe extern "C" fn fmi2DoStep(
                         let s = inst.model.stats();
                         format!(
                             "fmi2DoStep: {done} passage(s) completed by t = {}; passages {}, cycles {}, settlement mean {:e} m, max {:e} m",
-                            inst.time,
+                            Num(inst.time),
                             inst.model.progress().passages,
-                            inst.model.progress().cycles,
+                            Num(inst.model.progress().cycles),
                             s.mean,
                             s.max
                         )
@@ -1089,7 +1139,8 @@ pub unsafe extern "C" fn fmi2DoStep(
                 inst.log.log(
                     Fmi2Status::Discard,
                     &format!(
-                        "fmi2DoStep: {message}. The step stopped at t = {time} (fmi2GetRealStatus(fmi2LastSuccessfulTime)); restore a state saved before the step with fmi2SetFMUstate and continue with a smaller cyclesPerPassage"
+                        "fmi2DoStep: {message}. The step stopped at t = {} (fmi2GetRealStatus(fmi2LastSuccessfulTime)); restore a state saved before the step with fmi2SetFMUstate and continue with a smaller cyclesPerPassage",
+                        Num(time)
                     ),
                 );
                 Fmi2Status::Discard
@@ -1100,11 +1151,39 @@ pub unsafe extern "C" fn fmi2DoStep(
                 fail(
                     inst,
                     F,
-                    format!("{e}; the model was rolled back to t = {} and the instance is in state Error (fmi2SetFMUstate or fmi2Reset)", inst.time),
+                    format!("{e}; the model was rolled back to t = {} and the instance is in state Error (fmi2SetFMUstate or fmi2Reset)", Num(inst.time)),
                 )
             }
         }
     })
+}
+
+/// [`crate::model::Model::advance_to`]; with `failure.continueRun` a track failure is logged
+/// as a Warning (naming the failed sleepers) and the step goes on to `target`.
+fn advance_reporting_failures(inst: &mut Instance, target: f64) -> crate::Result<StepOutcome> {
+    loop {
+        let outcome = inst.model.advance_to(target)?;
+        match &outcome {
+            StepOutcome::Failed {
+                time,
+                sleepers,
+                message,
+            } if inst.model.params().continue_after_failure => {
+                let named: Vec<String> = sleepers
+                    .iter()
+                    .map(|i| format!("sleeper[{}]", i + 1))
+                    .collect();
+                inst.log.log(
+                    Fmi2Status::Warning,
+                    &format!(
+                        "fmi2DoStep: track failure at t = {time}: {message}; failed sleepers held at their level: {}; the run goes on (failure.continueRun = true, see trackFailed)",
+                        if named.is_empty() { "none new".to_string() } else { named.join(", ") }
+                    ),
+                );
+            }
+            _ => return Ok(outcome),
+        }
+    }
 }
 
 #[no_mangle]
@@ -1197,9 +1276,14 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
             return fail(inst, F, "value is NULL");
         }
         if s == FMI2_TERMINATED {
-            // The FMU never asks to end the simulation: after fmi2Discard a master may
-            // restore an earlier state and continue.
-            *value = FMI2_FALSE;
+            // FMI 2.0.4 §4.2.3: fmi2Terminated tells the master that the slave wants to end
+            // the simulation; so it does after a track failure (fmi2Discard). A master may
+            // still restore an earlier state (fmi2SetFMUstate clears it) and go on.
+            *value = if inst.last_step_status == Fmi2Status::Discard {
+                FMI2_TRUE
+            } else {
+                FMI2_FALSE
+            };
             return Fmi2Status::OK;
         }
         fail(

@@ -7,12 +7,14 @@
 //! * [`xml`]: `modelDescription.xml` and `documentation/index.html`, generated from it;
 //! * [`resources`]: the FMU's `resources/` directory (`model.json`), found from a resource
 //!   location or from the library's own path;
-//! * [`package`]: resources, configuration and the `.fmu` zip (the packager).
+//! * [`package`]: resources, configuration and the `.fmu` zip (the packager); [`elf`]: the
+//!   check that the binary it ships is an FMI 2.0 Co-Simulation shared object.
 //!
 //! Depends on the physics (tracksettle-physics) and on no FMI binding.
 
 #![deny(unsafe_op_in_unsafe_fn)]
 
+pub mod elf;
 pub mod laws;
 pub mod package;
 pub mod resources;

@@ -5,7 +5,7 @@
 //! binaries/linux64/TrackSettlement.so  the crate's cdylib
 //! resources/model.json                 every default the FMU reads at instantiate (FmuConfig)
 //! resources/track/<file>               the track file it was built from (for reference)
-//! resources/vehicles/<preset>.json     the vehicle presets (for reference)
+//! resources/vehicles/<preset>.json     the Table 4 vehicle presets as {FMU variable: value} (a master sets them)
 //! documentation/index.html             the variable table, generated
 //! ```
 
@@ -22,12 +22,17 @@ use crate::track::Track;
 use crate::vehicle::{VehicleParams, VehiclePreset};
 use crate::Result;
 
-use super::vars::VarTable;
+use super::resources::read_resource;
+use super::vars::{get_real, Causality, VarTable, VarType};
 use super::xml::{self, DefaultExperiment};
 use super::MODEL_IDENTIFIER;
 
 /// Name of the configuration file inside `resources/`.
 pub const CONFIG_FILE: &str = "model.json";
+
+/// The largest `resources/model.json` read [bytes] (a packaged one is some kilobytes even
+/// for long tracks).
+pub const MAX_CONFIG_BYTES: u64 = 64 << 20;
 /// Version of the configuration format.
 pub const CONFIG_FORMAT: u32 = 1;
 /// Passages the DefaultExperiment runs.
@@ -77,7 +82,7 @@ impl FmuConfig {
     /// Read `dir/model.json`.
     pub fn load(dir: &Path) -> Result<Self> {
         let path = dir.join(CONFIG_FILE);
-        let text = std::fs::read_to_string(&path).map_err(|e| {
+        let text = read_resource(&path, MAX_CONFIG_BYTES).map_err(|e| {
             Error::input(
                 path.display(),
                 format!("cannot read the FMU's configuration: {e}"),
@@ -172,6 +177,7 @@ pub fn config_for(
         law: law_from_number(law)?,
         law_params: LawParams::default(),
         solver: SolverParams::default(),
+        continue_after_failure: false,
     };
     params.validate()?;
     let description = format!(
@@ -190,6 +196,30 @@ pub struct PackageFiles<'a> {
     pub extra_resources: Vec<(String, Vec<u8>)>,
 }
 
+/// Folder under `resources/` with the vehicle presets, one `<preset>.json` each.
+pub const PRESETS_DIR: &str = "vehicles";
+
+/// A vehicle preset of Table 4 as the FMU's own variables: every vehicle parameter
+/// (`vehicle.*`, `contact.*`) by name, with the preset's value. A master sets these to run
+/// that vehicle (the FMU's defaults are the vehicle it was packaged with), without knowing
+/// the physics behind them.
+pub fn preset_variables(
+    defaults: &ModelParams,
+    preset: VehiclePreset,
+) -> std::collections::BTreeMap<String, f64> {
+    let mut params = defaults.clone();
+    params.vehicle = VehicleParams::preset(preset);
+    let table = VarTable::new(&params);
+    let model = Model::new(params);
+    table
+        .vars
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && v.ty == VarType::Real)
+        .filter(|v| v.name.starts_with("vehicle.") || v.name.starts_with("contact."))
+        .map(|v| (v.name.clone(), get_real(&table, &model, v.id)))
+        .collect()
+}
+
 /// Write the `.fmu` for `config` to `out` with the project's reference resources: the track
 /// file it was built from (name, bytes: [`config_for`]'s) and the vehicle presets.
 pub fn package_fmu(
@@ -205,9 +235,9 @@ pub fn package_fmu(
         ("class91", VehiclePreset::Class91),
         ("freight", VehiclePreset::Freight),
     ] {
-        let json = serde_json::to_string_pretty(&VehicleParams::preset(preset))
+        let json = serde_json::to_string_pretty(&preset_variables(&config.params, preset))
             .map_err(|e| Error::input(name, e.to_string()))?;
-        extra.push((format!("vehicles/{name}.json"), json.into_bytes()));
+        extra.push((format!("{PRESETS_DIR}/{name}.json"), json.into_bytes()));
     }
     write_fmu(
         out,
@@ -219,54 +249,90 @@ pub fn package_fmu(
     )
 }
 
-/// Write the `.fmu` (a zip) to `out`.
+/// Write the `.fmu` (a zip) to `out`: through a temporary file next to it, renamed into
+/// place only when whole, and removed on every error. Refused before anything is written:
+/// an `out` that is a directory, a binary that is not an ELF shared object exporting the
+/// fmi2 Co-Simulation functions ([`crate::elf::check_fmu_binary`]).
 pub fn write_fmu(out: &Path, config: &FmuConfig, files: &PackageFiles) -> Result<()> {
+    if out.is_dir() {
+        return Err(Error::input(
+            out.display(),
+            format!(
+                "is a directory: expected the path of the .fmu to write (e.g. {})",
+                out.join(format!("{MODEL_IDENTIFIER}.fmu")).display()
+            ),
+        ));
+    }
     let binary = std::fs::read(files.binary).map_err(|e| {
         Error::input(
             files.binary.display(),
             format!("cannot read the FMU binary (build it with cargo build --release): {e}"),
         )
     })?;
+    crate::elf::check_fmu_binary(&binary).map_err(|why| {
+        Error::input(
+            files.binary.display(),
+            format!("not an FMU binary: {why}; expected the crate's cdylib (libtracksettle.so)"),
+        )
+    })?;
     let md = config.model_description()?;
     let doc = config.documentation();
     if let Some(parent) = out.parent() {
         if !parent.as_os_str().is_empty() {
-            std::fs::create_dir_all(parent)?;
+            std::fs::create_dir_all(parent)
+                .map_err(|e| Error::input(parent.display(), format!("cannot create: {e}")))?;
         }
     }
     let tmp = out.with_extension("fmu.tmp");
-    {
-        let file = std::fs::File::create(&tmp)
-            .map_err(|e| Error::input(tmp.display(), format!("cannot create: {e}")))?;
-        let mut zip = zip::ZipWriter::new(file);
-        let opts = zip::write::SimpleFileOptions::default()
-            .compression_method(zip::CompressionMethod::Deflated)
-            .unix_permissions(0o644);
-        let zerr = |e: zip::result::ZipError| Error::input(out.display(), format!("zip: {e}"));
-        let mut add = |name: &str, bytes: &[u8]| -> Result<()> {
-            zip.start_file(name, opts).map_err(zerr)?;
-            zip.write_all(bytes)?;
-            Ok(())
-        };
-        add("modelDescription.xml", md.as_bytes())?;
-        add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), &binary)?;
-        add(
-            &format!("resources/{CONFIG_FILE}"),
-            config.to_json()?.as_bytes(),
-        )?;
-        for (name, bytes) in &files.extra_resources {
-            if name.contains("..") || name.starts_with('/') || name.contains('\\') {
-                return Err(Error::invalid(
-                    "resource name",
-                    name,
-                    "a relative path inside resources/",
-                ));
-            }
-            add(&format!("resources/{name}"), bytes)?;
-        }
-        add("documentation/index.html", doc.as_bytes())?;
-        zip.finish().map_err(zerr)?;
+    let res = write_zip(&tmp, out, &md, &binary, config, files, &doc).and_then(|()| {
+        std::fs::rename(&tmp, out)
+            .map_err(|e| Error::input(out.display(), format!("cannot write: {e}")))
+    });
+    if res.is_err() {
+        let _ = std::fs::remove_file(&tmp);
     }
-    std::fs::rename(&tmp, out)?;
+    res
+}
+
+/// The zip's entries, written to `tmp` (`out` names the FMU in errors).
+fn write_zip(
+    tmp: &Path,
+    out: &Path,
+    md: &str,
+    binary: &[u8],
+    config: &FmuConfig,
+    files: &PackageFiles,
+    doc: &str,
+) -> Result<()> {
+    let file = std::fs::File::create(tmp)
+        .map_err(|e| Error::input(tmp.display(), format!("cannot create: {e}")))?;
+    let mut zip = zip::ZipWriter::new(file);
+    let opts = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    let zerr = |e: zip::result::ZipError| Error::input(out.display(), format!("zip: {e}"));
+    let mut add = |name: &str, bytes: &[u8]| -> Result<()> {
+        zip.start_file(name, opts).map_err(zerr)?;
+        zip.write_all(bytes)?;
+        Ok(())
+    };
+    add("modelDescription.xml", md.as_bytes())?;
+    add(&format!("binaries/linux64/{MODEL_IDENTIFIER}.so"), binary)?;
+    add(
+        &format!("resources/{CONFIG_FILE}"),
+        config.to_json()?.as_bytes(),
+    )?;
+    for (name, bytes) in &files.extra_resources {
+        if name.contains("..") || name.starts_with('/') || name.contains('\\') {
+            return Err(Error::invalid(
+                "resource name",
+                name,
+                "a relative path inside resources/",
+            ));
+        }
+        add(&format!("resources/{name}"), bytes)?;
+    }
+    add("documentation/index.html", doc.as_bytes())?;
+    zip.finish().map_err(zerr)?;
     Ok(())
 }

@@ -46,12 +46,75 @@ pub struct Config {
     #[serde(default)]
     pub output: OutputConfig,
     /// Any other FMU parameter, by its modelDescription name (e.g. `"track.padStiffness"`),
-    /// SI value. Checked against the FMU's variables when the run starts.
+    /// SI value, or true/false for a Boolean. Checked against the FMU's variables when the
+    /// run starts; a variable that a key of the configuration sets ([`owner`]) is refused.
     #[serde(default)]
-    pub parameters: BTreeMap<String, f64>,
+    pub parameters: BTreeMap<String, ParamValue>,
 }
 
-/// Vehicle presets from the paper's Table 4.
+/// A `[parameters]` value: a number (for a Real or Integer variable) or true/false (for a
+/// Boolean one).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(untagged)]
+pub enum ParamValue {
+    Bool(bool),
+    Number(f64),
+}
+
+impl std::fmt::Display for ParamValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ParamValue::Bool(b) => write!(f, "{b}"),
+            ParamValue::Number(x) => write!(f, "{}", crate::error::Num(*x)),
+        }
+    }
+}
+
+impl crate::error::Shown for ParamValue {
+    fn shown(&self) -> String {
+        self.to_string()
+    }
+}
+
+/// FMU variables that a key of the configuration sets, and that key: (variable pattern,
+/// configuration key). A `*` matches any part of the name and carries over into the key.
+/// The vehicle's variables come from [`VEHICLE_FIELDS`].
+const OWNED: &[(&str, &str)] = &[
+    ("settlement.law", "law.name"),
+    ("settlement.guerin.*", "law.guerin.*"),
+    ("settlement.sato.*", "law.sato.*"),
+    ("settlement.frohling.*", "law.frohling.*"),
+    ("settlement.semi.*", "law.semi.*"),
+    // The ΔN schedule sets it before every passage.
+    ("cyclesPerPassage", "schedule"),
+    (
+        "track.irregularityScale",
+        "trackParameters.irregularityScale",
+    ),
+    // The FMU carries its track (irregularity and length too): see master::session.
+    ("sleeper[*].stiffness", "track"),
+];
+
+/// The configuration key that sets FMU variable `variable`, if one does.
+pub fn owner(variable: &str) -> Option<String> {
+    if let Some(f) = VEHICLE_FIELDS.iter().find(|f| f.variable == variable) {
+        return Some(format!("vehicle.{}", f.key));
+    }
+    OWNED
+        .iter()
+        .find_map(|(pattern, key)| match pattern.split_once('*') {
+            None => (*pattern == variable).then(|| key.to_string()),
+            Some((pre, post)) => variable
+                .strip_prefix(pre)
+                .and_then(|rest| rest.strip_suffix(post))
+                .filter(|part| !part.is_empty())
+                .map(|part| key.replace('*', part)),
+        })
+}
+
+/// Vehicle presets from the paper's Table 4. Their values are the FMU's: every vehicle
+/// variable by name in its `resources/vehicles/<preset>.json` ([`VehiclePreset::file_name`]),
+/// which the project's packager writes from the physics' one table of presets.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, PartialOrd, Ord, Hash)]
 #[serde(rename_all = "lowercase")]
 pub enum VehiclePreset {
@@ -62,11 +125,11 @@ pub enum VehiclePreset {
 }
 
 impl VehiclePreset {
-    /// (speed m/s, axle load kg, unsprung mass kg), Table 4 of the paper.
-    pub fn values(self) -> (f64, f64, f64) {
+    /// The preset's file under the FMU's `resources/vehicles/`.
+    pub fn file_name(self) -> &'static str {
         match self {
-            VehiclePreset::Class91 => (200.0 / 3.6, 20_000.0, 1300.0),
-            VehiclePreset::Freight => (80.0 / 3.6, 22_500.0, 1350.0),
+            VehiclePreset::Class91 => "class91.json",
+            VehiclePreset::Freight => "freight.json",
         }
     }
     pub fn label(self) -> &'static str {
@@ -77,6 +140,8 @@ impl VehiclePreset {
     }
 }
 
+/// `[vehicle]`: a preset and, optionally, any of its values replaced (keys:
+/// [`VEHICLE_FIELDS`]). The master sets every vehicle parameter on the FMU.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields, rename_all = "camelCase")]
 pub struct VehicleConfig {
@@ -90,17 +155,89 @@ pub struct VehicleConfig {
     /// Unsprung mass per wheelset [kg]. Default: the preset's.
     #[serde(default)]
     pub unsprung_mass: Option<f64>,
+    // The overrides below are left out of summary.json when not given, so the files of
+    // configurations without them stay as they were.
+    /// Half the bogie frame mass [kg]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bogie_mass: Option<f64>,
+    /// Half the bogie frame pitch inertia [kg·m²]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bogie_pitch_inertia: Option<f64>,
+    /// Primary suspension stiffness per wheel [N/m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub primary_stiffness: Option<f64>,
+    /// Primary suspension damping per wheel [N·s/m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub primary_damping: Option<f64>,
+    /// Distance between the two wheels of the bogie [m]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wheelbase: Option<f64>,
+    /// Hertz constant of the wheel–rail contact [N/m^1.5]. Default: the preset's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hertz_constant: Option<f64>,
+}
+
+/// One vehicle value: its `[vehicle]` key, the FMU variable it sets, and where it lives in
+/// [`VehicleConfig`].
+#[derive(Debug)]
+pub struct VehicleField {
+    /// Key in `[vehicle]`.
+    pub key: &'static str,
+    /// FMU variable (CONTRACT.md names; the project's FMU for the others).
+    pub variable: &'static str,
+    pub unit: &'static str,
+    pub given: fn(&VehicleConfig) -> Option<f64>,
+}
+
+macro_rules! vehicle_fields {
+    ($($key:literal $var:literal $unit:literal: $cfg:ident;)*) => {
+        /// Every vehicle parameter of the FMU: the master sets them all.
+        pub const VEHICLE_FIELDS: &[VehicleField] = &[$(VehicleField {
+            key: $key,
+            variable: $var,
+            unit: $unit,
+            given: |c| c.$cfg,
+        },)*];
+    };
+}
+
+vehicle_fields! {
+    "speed" "vehicle.speed" "m/s": speed;
+    "axleLoad" "vehicle.axleLoad" "kg": axle_load;
+    "unsprungMass" "vehicle.unsprungMass" "kg": unsprung_mass;
+    "bogieMass" "vehicle.bogieMass" "kg": bogie_mass;
+    "bogiePitchInertia" "vehicle.bogiePitchInertia" "kg·m²": bogie_pitch_inertia;
+    "primaryStiffness" "vehicle.primaryStiffness" "N/m": primary_stiffness;
+    "primaryDamping" "vehicle.primaryDamping" "N·s/m": primary_damping;
+    "wheelbase" "vehicle.wheelbase" "m": wheelbase;
+    "hertzConstant" "contact.hertzConstant" "N/m^1.5": hertz_constant;
 }
 
 impl VehicleConfig {
-    /// (speed m/s, axle load kg, unsprung mass kg) after applying overrides to the preset.
-    pub fn resolved(&self) -> (f64, f64, f64) {
-        let (v, a, u) = self.preset.values();
-        (
-            self.speed.unwrap_or(v),
-            self.axle_load.unwrap_or(a),
-            self.unsprung_mass.unwrap_or(u),
-        )
+    /// Every vehicle parameter (FMU variable, value): the preset's values (`preset`, the
+    /// FMU's `resources/vehicles/<preset>.json`, named by `origin` in errors) with the
+    /// configuration's overrides on top.
+    pub fn resolved(
+        &self,
+        preset: &BTreeMap<String, f64>,
+        origin: &str,
+    ) -> Result<Vec<(&'static VehicleField, f64)>> {
+        VEHICLE_FIELDS
+            .iter()
+            .map(
+                |f| match (f.given)(self).or_else(|| preset.get(f.variable).copied()) {
+                    Some(v) => Ok((f, v)),
+                    None => Err(Error::input(
+                        origin,
+                        format!(
+                            "has no {}: expected every vehicle parameter of preset {:?}",
+                            f.variable,
+                            self.preset.file_name()
+                        ),
+                    )),
+                },
+            )
+            .collect()
     }
 }
 
@@ -308,6 +445,8 @@ pub enum Kind {
     Table(&'static [(&'static str, Kind)]),
     /// A table of any keys, each holding a number.
     NumberMap,
+    /// A table of any keys, each holding a number or true/false.
+    ScalarMap,
 }
 
 const VEHICLE: &[(&str, Kind)] = &[
@@ -315,6 +454,12 @@ const VEHICLE: &[(&str, Kind)] = &[
     ("speed", Kind::Number),
     ("axleLoad", Kind::Number),
     ("unsprungMass", Kind::Number),
+    ("bogieMass", Kind::Number),
+    ("bogiePitchInertia", Kind::Number),
+    ("primaryStiffness", Kind::Number),
+    ("primaryDamping", Kind::Number),
+    ("wheelbase", Kind::Number),
+    ("hertzConstant", Kind::Number),
 ];
 const LAW: &[(&str, Kind)] = &[
     (
@@ -361,7 +506,7 @@ pub const SCHEMA: &[(&str, Kind)] = &[
     ("trackParameters", Kind::Table(TRACK_PARAMETERS)),
     ("schedule", Kind::Table(SCHEDULE)),
     ("output", Kind::Table(OUTPUT)),
-    ("parameters", Kind::NumberMap),
+    ("parameters", Kind::ScalarMap),
 ];
 
 fn join(prefix: &str, key: &str) -> String {
@@ -450,6 +595,19 @@ fn check_value(path: &str, v: &toml::Value, kind: Kind) -> Result<()> {
                 }
             }
             _ => return wrong("a table of numbers"),
+        },
+        Kind::ScalarMap => match v {
+            toml::Value::Table(t) => {
+                for (k, x) in t {
+                    if !(is_number(x) || x.is_bool()) {
+                        return Err(Error::input(
+                            join(path, k),
+                            format!("expected a number or true or false, found {}", type_name(x)),
+                        ));
+                    }
+                }
+            }
+            _ => return wrong("a table of numbers and booleans"),
         },
     }
     Ok(())
@@ -593,12 +751,18 @@ impl Config {
         }
         if cfg.name.is_none() {
             cfg.name = path.file_stem().map(|s| s.to_string_lossy().into_owned());
+            if let Some(n) = &cfg.name {
+                check_name("name (the file name)", n)?;
+            }
         }
         Ok(cfg)
     }
 
     /// Physical and numerical ranges; errors name the key.
     pub fn validate(&self) -> Result<()> {
+        if let Some(n) = &self.name {
+            check_name("name", n)?;
+        }
         whole("cycles", self.cycles, 1.0)?;
         if let Some(m) = self.max_settlement {
             range("maxSettlement", m, 1e-6, 1.0)?;
@@ -613,7 +777,9 @@ impl Config {
         if let Some(u) = v.unsprung_mass {
             range("vehicle.unsprungMass", u, 1.0, 10_000.0)?;
         }
-        // The law constants' names and ranges are the FMU's: checked against its
+        // The vehicle's values (the preset's from the FMU's resources, the overrides) and the
+        // law constants are checked by the FMU when the master sets them (errors name the
+        // configuration key). The law constants' names and ranges are the FMU's: checked against its
         // modelDescription when the FMU is initialised (`check_law_constant`), by the FMU
         // itself when set.
         if let (Some(u), Some(t)) = (self.law.semi.get("sigmaU"), self.law.semi.get("sigmaT0")) {
@@ -661,12 +827,17 @@ impl Config {
             last = *n;
         }
         for (k, val) in &self.parameters {
-            if !val.is_finite() {
-                return Err(Error::invalid(
-                    format!("parameters.\"{k}\""),
-                    val,
-                    "a finite number",
+            let key = format!("parameters.\"{k}\"");
+            if let Some(own) = owner(k) {
+                return Err(Error::input(
+                    key,
+                    format!("{k} is set by {own}: give it there, not in [parameters]"),
                 ));
+            }
+            if let ParamValue::Number(x) = val {
+                if !x.is_finite() {
+                    return Err(Error::invalid(key, x, "a finite number"));
+                }
             }
         }
         Ok(())
@@ -691,6 +862,23 @@ impl Config {
             v.push(self.cycles);
         }
         v
+    }
+}
+
+/// A run name becomes the FMU's instance name (a C string, FMI 2.0.4 §2.1.5
+/// `fmi2Instantiate`), log lines and a directory name: control characters (NUL among them,
+/// which a C string cannot hold) are refused.
+pub fn check_name(key: &str, name: &str) -> Result<()> {
+    match name.chars().find(|c| c.is_control()) {
+        Some(c) => Err(Error::invalid(
+            key,
+            format!("{name:?}"),
+            format!(
+                "a name without control characters (it holds U+{:04X})",
+                u32::from(c)
+            ),
+        )),
+        None => Ok(()),
     }
 }
 

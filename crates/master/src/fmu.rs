@@ -3,7 +3,7 @@
 //! passages as [`Stepper`] calls. Nothing here knows the engine: any FMU that meets
 //! `../shared/CONTRACT.md` works.
 
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
 use fmi::fmi2::import::Fmi2Import;
@@ -11,7 +11,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::{FmiImport, FmiStatus};
 
-use crate::config::{check_law_constant, law_variable, Config};
+use crate::config::{check_law_constant, law_variable, Config, ParamValue, VehicleField};
 use crate::logger;
 use crate::stepper::{passage_pair_twice, Snapshot, Stepper};
 use crate::{Error, Result};
@@ -123,6 +123,8 @@ impl FmuInfo {
 impl FmuStepper {
     /// Import the FMU at `path` and instantiate it for co-simulation (not yet initialised).
     pub fn instantiate(path: &Path, instance_name: &str) -> Result<FmuStepper> {
+        // The importer turns the name into a C string and panics on a NUL.
+        crate::config::check_name("instance name", instance_name)?;
         logger::install();
         let import: Fmi2Import = fmi::import::from_path(path)
             .map_err(|e| Error::input(path.display(), format!("cannot import the FMU: {e}")))?;
@@ -268,9 +270,15 @@ impl FmuStepper {
         Ok(())
     }
 
-    /// Set one variable by name (Real, Integer or Boolean). `key` names the configuration
-    /// key in errors.
+    /// Set one Real or Integer variable by name. `key` names the configuration key in errors.
     pub fn set_by_name(&mut self, key: &str, name: &str, value: f64) -> Result<()> {
+        self.set_value(key, name, ParamValue::Number(value))
+    }
+
+    /// Set one variable by name: a number for a Real or Integer, true/false for a Boolean
+    /// (FMI 2.0.4 §2.2.7: fmi2Boolean is a type of its own). `key` names the configuration
+    /// key in errors.
+    pub fn set_value(&mut self, key: &str, name: &str, value: ParamValue) -> Result<()> {
         let v = self.info.vars.get(name).cloned().ok_or_else(|| {
             Error::invalid(
                 key,
@@ -278,29 +286,35 @@ impl FmuStepper {
                 format!("a variable of the FMU, but it has no variable named {name:?}"),
             )
         })?;
-        let r = match v.ty {
-            VarType::Real => self.inst.set_real(&[v.vr], &[value]),
-            VarType::Integer | VarType::Boolean => {
-                if value.fract() != 0.0 || value.abs() > i32::MAX as f64 {
+        let wrong_type = |what: &str| {
+            Err(Error::input(
+                format!("{key} = {value}"),
+                format!("{name} is {what}"),
+            ))
+        };
+        let r = match (v.ty, value) {
+            (VarType::Real, ParamValue::Number(x)) => self.inst.set_real(&[v.vr], &[x]),
+            (VarType::Integer, ParamValue::Number(x)) => {
+                if x.fract() != 0.0 || x.abs() > i32::MAX as f64 {
                     return Err(Error::invalid(
                         key,
                         value,
                         format!("a whole number ({name} is an Integer)"),
                     ));
                 }
-                if v.ty == VarType::Integer {
-                    self.inst.set_integer(&[v.vr], &[value as i32])
-                } else {
-                    self.inst.set_boolean(&[v.vr], &[value as i32])
-                }
+                self.inst.set_integer(&[v.vr], &[x as i32])
             }
-            VarType::Other => {
-                return Err(Error::invalid(
-                    key,
-                    value,
-                    format!("a number, but {name} is a String"),
-                ))
+            (VarType::Boolean, ParamValue::Bool(b)) => {
+                self.inst.set_boolean(&[v.vr], &[i32::from(b)])
             }
+            (VarType::Boolean, ParamValue::Number(_)) => {
+                return wrong_type("a Boolean: expected true or false")
+            }
+            (VarType::Real, ParamValue::Bool(_)) => return wrong_type("a Real: expected a number"),
+            (VarType::Integer, ParamValue::Bool(_)) => {
+                return wrong_type("an Integer: expected a whole number")
+            }
+            (VarType::Other, _) => return wrong_type("a String: the master sets no Strings"),
         };
         r.map_err(|e| {
             let msgs = logger::take(&self.name);
@@ -321,12 +335,42 @@ impl FmuStepper {
         Ok(())
     }
 
+    /// Every vehicle parameter of the configuration's vehicle: the preset's values as the FMU
+    /// ships them (`resources/vehicles/<preset>.json`, {variable: value}) and the
+    /// configuration's overrides.
+    fn vehicle(&self, cfg: &Config) -> Result<Vec<(&'static VehicleField, f64)>> {
+        let file = self
+            .info
+            .resources
+            .join("vehicles")
+            .join(cfg.vehicle.preset.file_name());
+        let origin = format!(
+            "{} (resources/vehicles/{})",
+            self.info.path.display(),
+            cfg.vehicle.preset.file_name()
+        );
+        let text = std::fs::read_to_string(&file).map_err(|e| {
+            Error::input(
+                &origin,
+                format!("cannot read the vehicle preset the configuration names: {e}"),
+            )
+        })?;
+        let preset: BTreeMap<String, f64> = serde_json::from_str(&text).map_err(|e| {
+            Error::input(
+                &origin,
+                format!("is not a preset of {{FMU variable: number}}: {e}"),
+            )
+        })?;
+        cfg.vehicle.resolved(&preset, &origin)
+    }
+
     /// Set the configuration's parameters, initialise the FMU and read `passageDuration`.
     pub fn initialise(&mut self, cfg: &Config) -> Result<()> {
-        let (speed, axle, unsprung) = cfg.vehicle.resolved();
-        self.set_by_name("vehicle.speed", "vehicle.speed", speed)?;
-        self.set_by_name("vehicle.axleLoad", "vehicle.axleLoad", axle)?;
-        self.set_by_name("vehicle.unsprungMass", "vehicle.unsprungMass", unsprung)?;
+        // Every vehicle parameter, not only those the configuration names: the FMU's own
+        // start values are whatever vehicle it was packaged with.
+        for (f, value) in self.vehicle(cfg)? {
+            self.set_by_name(&format!("vehicle.{}", f.key), f.variable, value)?;
+        }
         self.set_by_name("law.name", "settlement.law", f64::from(cfg.law.name.code()))?;
         for (law, table) in cfg.law.tables() {
             for (k, val) in table {
@@ -342,7 +386,7 @@ impl FmuStepper {
             )?;
         }
         for (name, val) in &cfg.parameters {
-            self.set_by_name(&format!("parameters.\"{name}\""), name, *val)?;
+            self.set_value(&format!("parameters.\"{name}\""), name, *val)?;
         }
         let name = self.name.clone();
         self.inst
@@ -369,6 +413,15 @@ impl FmuStepper {
         self.terminated = false;
         logger::take(&name);
         Ok(())
+    }
+
+    /// Read one Real variable by its modelDescription name (e.g. a parameter after
+    /// initialisation, to check what the FMU holds).
+    pub fn get_real_by_name(&mut self, name: &str) -> Result<f64> {
+        let vr = self.info.real(name)?;
+        let mut out = [0.0];
+        self.get_reals(&[vr], &mut out, name)?;
+        Ok(out[0])
     }
 
     /// Instance name (the logger's target).
