@@ -407,9 +407,9 @@ fn the_fmu_binary_check_accepts_the_cdylib_and_refuses_damage() {
             .unwrap()
             .parent()
             .unwrap()
-            .join("libtracksettle.so"),
+            .join(tracksettle::FMU_LIBRARY),
     )
-    .expect("libtracksettle.so (cargo builds it with the tests)");
+    .expect("the FMU library (cargo builds it with the tests)");
     check_fmu_binary(&so).unwrap();
     for cut in (0..so.len()).step_by(so.len() / 97 + 1) {
         if cut < so.len() / 2 {

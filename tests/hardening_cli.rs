@@ -742,7 +742,7 @@ fn package_refuses_an_output_that_is_an_input_or_a_directory() {
         Path::new(env!("CARGO_BIN_EXE_tracksettle"))
             .parent()
             .unwrap()
-            .join("libtracksettle.so"),
+            .join(tracksettle::FMU_LIBRARY),
         &so,
     )
     .unwrap();
@@ -778,7 +778,7 @@ fn package_refuses_a_binary_that_is_not_an_fmu_shared_object() {
             Path::new(env!("CARGO_BIN_EXE_tracksettle"))
                 .parent()
                 .unwrap()
-                .join("libtracksettle.so"),
+                .join(tracksettle::FMU_LIBRARY),
         )
         .unwrap();
         write(&d, "cut.so", &so[..100])

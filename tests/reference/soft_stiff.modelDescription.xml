@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TrackSettlement"
-  guid="{d6ae55d9-41f5-8251-96fa-eae346fb552e}"
+  guid="{48752a58-da58-df49-bdee-c213437e0d52}"
   description="Ballasted track settlement under repeated passages of a half bogie: track file soft_stiff.csv (12 sleepers); default vehicle class91, default law semi-analytical (closed form)"
   version="0.1.0"
   generationTool="tracksettle 0.1.0"
@@ -271,7 +271,7 @@
       <Real unit="m" start="6" min="1" max="1000"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="cyclesPerPassage" valueReference="56" description="Load cycles (delta N) applied at the end of each passage" causality="input" variability="continuous">
+    <ScalarVariable name="cyclesPerPassage" valueReference="56" description="Load cycles (delta N) applied at the end of each passage" causality="input" variability="discrete">
       <Real unit="1" start="1000" min="0"/>
     </ScalarVariable>
     <!-- 58 -->
@@ -766,6 +766,18 @@
     <ScalarVariable name="lossOfContactSteps" valueReference="179" description="Time steps of the last completed passage in which a wheel had lost contact" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
+    <!-- 181 -->
+    <ScalarVariable name="solver.maxPassageWork" valueReference="180" description="Most work one passage may take, in DOF-steps (internal steps per passage x track DOFs integrated per step); parameters estimated above it are refused at fmi2ExitInitializationMode with the estimate" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2000000000" min="1000000" max="1e16"/>
+    </ScalarVariable>
+    <!-- 182 -->
+    <ScalarVariable name="failure.continueRun" valueReference="181" description="After a track failure go on: the step returns fmi2OK, trackFailed is true, the failed sleepers are named in a Warning and their settlement is held (false: fmi2Discard and fmi2Terminated)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 183 -->
+    <ScalarVariable name="trackFailed" valueReference="182" description="A track failure (settlement law failure or long loss of contact) has happened in this run" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -867,6 +879,7 @@
       <Unknown index="178"/>
       <Unknown index="179"/>
       <Unknown index="180"/>
+      <Unknown index="183"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="58"/>
@@ -968,6 +981,7 @@
       <Unknown index="178"/>
       <Unknown index="179"/>
       <Unknown index="180"/>
+      <Unknown index="183"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

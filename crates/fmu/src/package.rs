@@ -272,7 +272,7 @@ pub fn write_fmu(out: &Path, config: &FmuConfig, files: &PackageFiles) -> Result
     crate::elf::check_fmu_binary(&binary).map_err(|why| {
         Error::input(
             files.binary.display(),
-            format!("not an FMU binary: {why}; expected the crate's cdylib (libtracksettle.so)"),
+            format!("not an FMU binary: {why}; expected the FMU library crates/fmi2 builds (libtracksettle_fmi2.so)"),
         )
     })?;
     let md = config.model_description()?;
