@@ -5,7 +5,7 @@
 //! for bit, as a master stepping exactly `passageDuration`. Also: times too large for the
 //! internal step are refused (a step there would never end).
 
-mod fmi_common;
+use crate::fmi_common;
 
 use fmi_common::*;
 use tracksettle::fmi2::api::*;

@@ -7,7 +7,7 @@
 //!
 //! Bounded in `cargo test` (proptest's default 256 cases per target, about a second). A
 //! longer run for maintainers:
-//! `PROPTEST_CASES=100000 cargo test --release --test fuzz_parsers`.
+//! `PROPTEST_CASES=100000 cargo test --release --test cli parsers::`.
 
 use proptest::prelude::*;
 use tracksettle::fmi2::package::FmuConfig;

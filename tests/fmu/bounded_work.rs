@@ -2,7 +2,7 @@
 //! work of a passage is estimated (internal steps × DOFs integrated per step) before
 //! anything is built and refused above `solver.maxPassageWork`, with the estimate.
 
-mod fmi_common;
+use crate::fmi_common;
 
 use fmi_common::*;
 use tracksettle::dynamics::{Passage, SolverParams, DEFAULT_MAX_PASSAGE_WORK};

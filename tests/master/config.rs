@@ -1,6 +1,6 @@
 //! Run configurations: the shipped case-study configurations are complete and valid, and
 //! every kind of mistake is refused with the offending key's full name. (The law constants'
-//! names and ranges are the FMU's: tests/master_fmu.rs checks them against its
+//! names and ranges are the FMU's: tests/master/fmu.rs checks them against its
 //! modelDescription.)
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -272,7 +272,7 @@ fn vehicle_overrides_replace_the_preset_values_and_are_checked() {
         "the rest stays the preset's"
     );
     // A value that is no number is refused here; values out of the model's range by the
-    // FMU when the master sets them (tests/master_fmu.rs), both naming the key.
+    // FMU when the master sets them (tests/master/fmu.rs), both naming the key.
     let e = error_of(&BASE.replace("speed = 20.0", "speed = 20.0\nbogieMass = \"heavy\""));
     assert!(e.contains("vehicle.bogieMass"), "{e}");
     // A preset file without a vehicle parameter is refused naming the file and the variable.

@@ -1,7 +1,7 @@
 //! What an adversarial outside master found: refused calls that changed something, resource
 //! files that are not files, pointers to freed instances, huge array lengths, and numbers
 //! printed with hundreds of digits.
-mod fmi_common;
+use crate::fmi_common;
 
 use std::ffi::c_char;
 use std::path::{Path, PathBuf};
@@ -333,7 +333,7 @@ fn a_freed_instance_is_never_read_under_valgrind() {
         .arg(&exe)
         .args([
             "--exact",
-            "freed_instance_child",
+            "refusals_and_resources::freed_instance_child",
             "--test-threads=1",
             "--nocapture",
         ])

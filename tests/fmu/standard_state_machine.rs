@@ -1,16 +1,16 @@
 //! Issue 6, the FMI 2.0 state machine. `tests/fmi_state_machine.rs` calls every function in
 //! every state against the crate's own table (`machine::TABLE`); this file checks that table
-//! against an independent transcription of the standard (`hardening_spec`), so a wrong mask
+//! against an independent transcription of the standard (`fmi2_standard`), so a wrong mask
 //! cannot hide behind a test derived from it, and runs the allowed sequences the life-cycle
 //! test leaves out: repeated Terminate/Reset/re-initialisation, Reset with new parameters
 //! and another start time, going back to Instantiated and InitializationMode by
 //! fmi2SetFMUstate, and the calls that are illegal right after a legal one.
 
-mod fmi_common;
-mod hardening_spec;
+use crate::fmi2_standard;
+use crate::fmi_common;
 
+use fmi2_standard::spec_allows;
 use fmi_common::*;
-use hardening_spec::spec_allows;
 use tracksettle::fmi2::api::*;
 use tracksettle::fmi2::ffi::*;
 use tracksettle::fmi2::machine::{Func, State, ALL_STATES, TABLE};

@@ -2,7 +2,7 @@
 //! reference, do-step semantics against the native model, FMU states and their
 //! serialization, bad input and its messages.
 
-mod fmi_common;
+use crate::fmi_common;
 
 use fmi_common::*;
 use tracksettle::fmi2::api::*;

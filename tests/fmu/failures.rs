@@ -3,7 +3,7 @@
 //! every output stays finite, and the state saved before the failing step restores and
 //! the run continues with a smaller ΔN.
 
-mod fmi_common;
+use crate::fmi_common;
 
 use fmi_common::*;
 use tracksettle::fmi2::api::*;

@@ -5,7 +5,7 @@
 //! refused with a message (or, for the last, decode to a state that restores cleanly) and
 //! never crash the instance.
 
-mod fmi_common;
+use crate::fmi_common;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -19,7 +19,8 @@ use tracksettle::fmi2::vars::fnv1a64;
 
 const ROLE: &str = "TRACKSETTLE_HARDENING_ROLE";
 const DIR: &str = "TRACKSETTLE_HARDENING_DIR";
-const TEST: &str = "serialized_state_continues_bit_for_bit_in_other_processes";
+/// This test's name as the harness knows it (module path within the test binary).
+const TEST: &str = "serialized_states::serialized_state_continues_bit_for_bit_in_other_processes";
 
 /// Outputs compared bit for bit after the continuation.
 fn outputs(f: &Fmu) -> Vec<f64> {

@@ -3,7 +3,7 @@
 //! in the states it is allowed in it is never refused for the call sequence. Plus the
 //! allowed sequences: the full life cycle, Reset from every state, re-initialisation.
 
-mod fmi_common;
+use crate::fmi_common;
 
 use fmi_common::*;
 use tracksettle::fmi2::api::*;

@@ -2,7 +2,7 @@
 //! function of the FMI 2.0 CS API is exported under its C name, and an instance runs a passage
 //! through the dlopened symbols.
 
-mod fmi_common;
+use crate::fmi_common;
 
 use std::path::PathBuf;
 

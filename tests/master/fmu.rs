@@ -33,7 +33,7 @@ fn small_track() -> PathBuf {
     TRACK
         .get_or_init(|| {
             let p = work().join(format!("small12-{}.csv", std::process::id()));
-            let mut s = String::from("# test track for tests/master_fmu.rs\nsleeper,stiffness\n");
+            let mut s = String::from("# test track for tests/master/fmu.rs\nsleeper,stiffness\n");
             for i in 0..12 {
                 let k = 110e6 - 35e6 * (-(((i as f64) - 5.5) / 2.5).powi(2)).exp();
                 s.push_str(&format!("{},{k}\n", i + 1));

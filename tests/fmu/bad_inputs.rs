@@ -5,7 +5,7 @@
 //! points, wrong value references, NULL arrays (allowed with nvr = 0, refused otherwise),
 //! and afterwards both the abused instance and a new one run normally.
 
-mod fmi_common;
+use crate::fmi_common;
 
 use fmi_common::*;
 use tracksettle::error::Num;

@@ -3,6 +3,7 @@
 //! cycles leave the live heap where it was. Counted by a global allocator wrapping the
 //! system one; this file holds a single test so no other test allocates meanwhile.
 
+#[path = "fmu/fmi_common/mod.rs"]
 mod fmi_common;
 
 use std::alloc::{GlobalAlloc, Layout, System};

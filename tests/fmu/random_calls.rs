@@ -4,14 +4,14 @@
 //! no panic escaped or was caught inside (no "internal error" logged), the status is one
 //! the standard allows for that call in that state, a call the state machine forbids was
 //! refused as such and changed nothing, and the machine state is the one the standard
-//! prescribes (`hardening_spec`), including after fmi2SetFMUstate. Readable Real values
+//! prescribes (`fmi2_standard`), including after fmi2SetFMUstate. Readable Real values
 //! are always finite.
 //!
 //! Bounded in `cargo test` (64 sequences of up to 30 calls, a few seconds). Longer:
-//! `PROPTEST_CASES=20000 cargo test --release --test fuzz_fmi`.
+//! `PROPTEST_CASES=20000 cargo test --release --test fmu random_calls::`.
 
-mod fmi_common;
-mod hardening_spec;
+use crate::fmi2_standard;
+use crate::fmi_common;
 
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -24,8 +24,8 @@ static STEPS: [AtomicUsize; 3] = [
     AtomicUsize::new(0),
 ];
 
+use fmi2_standard::spec_allows;
 use fmi_common::*;
-use hardening_spec::spec_allows;
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 use tracksettle::fmi2::api::*;

@@ -2,7 +2,7 @@
 //! 8 threads at the same time (a barrier lines them up) give bit for bit the results of
 //! running them one after another.
 
-mod fmi_common;
+use crate::fmi_common;
 
 use std::sync::{Arc, Barrier};
 

@@ -1,0 +1,6 @@
+//! The command line as a user meets it: errors on one line, hostile files, signals.
+//!
+//! One test binary for the whole group (modules below); `cargo test --test cli MODULE::` runs one.
+
+mod errors;
+mod parsers;

@@ -1,0 +1,16 @@
+//! The vehicle–track engine: closed forms, balances, convergence, the travelling window, the
+//! interface, the co-simulation model loop.
+//!
+//! One test binary for the whole group (modules below); `cargo test --test engine MODULE::` runs one.
+
+mod boef;
+mod contact;
+mod convergence;
+mod dynamics;
+mod interface;
+mod model_loop;
+mod state;
+mod statics;
+mod track_response;
+mod tracks;
+mod validate;

@@ -1,0 +1,8 @@
+//! The master: configurations, runs through the real FMU, outputs and resume, reference outputs.
+//!
+//! One test binary for the whole group (modules below); `cargo test --test master MODULE::` runs one.
+
+mod config;
+mod fmu;
+mod outputs;
+mod reference_outputs;
