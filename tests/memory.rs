@@ -1,4 +1,4 @@
-//! Issue 6, leaks: 1000 instantiate/free cycles (each with initialization, i.e. the engine
+//! Leaks: 1000 instantiate/free cycles (each with initialization, i.e. the engine
 //! built, and some refused instantiations) and 1000 FMU-state get/serialize/deserialize/free
 //! cycles leave the live heap where it was. Counted by a global allocator wrapping the
 //! system one; this file holds a single test so no other test allocates meanwhile.

@@ -1,4 +1,4 @@
-//! Issue 6, the command line through the built binary: a missing or malformed track file,
+//! The command line through the built binary: a missing or malformed track file,
 //! configuration or FMU (and bad values on the command line) ends with exit code 1 and
 //! one line on stderr that says what, where and what was expected; never a panic.
 

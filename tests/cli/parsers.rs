@@ -1,4 +1,4 @@
-//! Issue 6, fuzzing the parsers a user feeds: the track stiffness file
+//! Fuzzing the parsers a user feeds: the track stiffness file
 //! ([`parse_stiffness_csv`]), the irregularity profile ([`Irregularity::from_csv_text`]), the
 //! run configuration ([`Config::from_toml_str`]) and the FMU's own `resources/model.json`
 //! ([`FmuConfig::from_json`]). Inputs are valid files mutated line by line plus arbitrary

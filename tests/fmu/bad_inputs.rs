@@ -1,4 +1,4 @@
-//! Issue 6, bad parameters and inputs, exhaustively over the variable table: every settable
+//! Bad parameters and inputs, exhaustively over the variable table: every settable
 //! Real gets NaN, ±inf and values just outside its range, every Integer values outside its
 //! range; every refusal is fmi2Error with a message naming the variable, the value and the
 //! allowed range, and leaves the value as it was. Plus bad step sizes and communication
@@ -149,7 +149,7 @@ fn every_settable_variable_refuses_every_bad_value() {
             }
         }
     }
-    // The named cases of the issue are among them.
+    // The cases the hardening review named are among them.
     for name in [
         "vehicle.axleLoad",
         "vehicle.unsprungMass",

@@ -1,4 +1,4 @@
-//! Issue 6, diverging and failing runs: σ reaching σu, a ΔN so large that the settlement
+//! Diverging and failing runs: σ reaching σu, a ΔN so large that the settlement
 //! blows up, long loss of contact. Each ends in fmi2Discard or fmi2Error with a message,
 //! every output stays finite, and the state saved before the failing step restores and
 //! the run continues with a smaller ΔN.

@@ -1,4 +1,4 @@
-//! Issue 6, fuzzing the C API: random sequences of FMI calls with random arguments (NaN,
+//! Fuzzing the C API: random sequences of FMI calls with random arguments (NaN,
 //! ±inf, out-of-range and in-range values, wrong value references, wrong communication
 //! points, FMU states saved, restored, freed, serialized and corrupted). After every call:
 //! no panic escaped or was caught inside (no "internal error" logged), the status is one

@@ -1,4 +1,4 @@
-//! Issue 6, serialized FMU states: a round trip is bit for bit in the same instance, in a
+//! Serialized FMU states: a round trip is bit for bit in the same instance, in a
 //! fresh one and in other processes (this test binary re-runs itself as a writer and as a
 //! reader process, exchanging bytes through a temporary file); every truncation, every
 //! single-bit flip, other versions and a corrupted payload behind a valid checksum are

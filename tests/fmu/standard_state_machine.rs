@@ -1,4 +1,4 @@
-//! Issue 6, the FMI 2.0 state machine. `tests/fmi_state_machine.rs` calls every function in
+//! The FMI 2.0 state machine. `state_machine.rs` calls every function in
 //! every state against the crate's own table (`machine::TABLE`); this file checks that table
 //! against an independent transcription of the standard (`fmi2_standard`), so a wrong mask
 //! cannot hide behind a test derived from it, and runs the allowed sequences the life-cycle

@@ -1,4 +1,4 @@
-//! Issue 6, concurrency: 8 instances, each with its own law, ΔN and step pattern, stepping in
+//! Concurrency: 8 instances, each with its own law, ΔN and step pattern, stepping in
 //! 8 threads at the same time (a barrier lines them up) give bit for bit the results of
 //! running them one after another.
 
