@@ -14,6 +14,8 @@
 //! * [`plot`]: the figures' charts, and [`packager`]: the master's [`master::session::Packager`]
 //!   implemented with the FMU crate.
 
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
+
 pub mod packager;
 pub mod plot;
 

@@ -2,6 +2,8 @@
 //! Errors end the process with one line on stderr and exit code 1 (2 for usage errors); a
 //! run stopped by SIGINT (with its checkpoint written) with one line and 130 (128 + SIGINT).
 
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
+
 mod cli;
 
 use clap::Parser;

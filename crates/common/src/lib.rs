@@ -2,7 +2,7 @@
 //! the physics: the one [`error`] type with its range checks, and the settlement statistics
 //! both the model (the FMU's `settlementMean/Max/Std`) and the master (its outputs) report.
 
-#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub mod error;
 

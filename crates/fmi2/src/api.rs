@@ -122,11 +122,16 @@ fn guarded(
     }
 }
 
+/// The text of a C string (`None` for NULL).
+///
+/// # Safety
+/// `s` is NULL or points to a NUL-terminated string (an `fmi2String`, FMI 2.0.4 §2.1.2).
 unsafe fn c_str(s: fmi2String) -> Option<String> {
     if s.is_null() {
         None
     } else {
-        Some(CStr::from_ptr(s).to_string_lossy().into_owned())
+        // SAFETY: non-null (checked above) and NUL-terminated (this function's contract).
+        Some(unsafe { CStr::from_ptr(s) }.to_string_lossy().into_owned())
     }
 }
 
@@ -248,11 +253,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
     loggingOn: fmi2Boolean,
 ) -> fmi2Component {
     let result = catch_unwind(AssertUnwindSafe(|| {
-        let name = c_str(instanceName).unwrap_or_default();
+        // SAFETY: instanceName is NULL or an fmi2String (FMI 2.0.4 §2.1.2, §2.1.5).
+        let name = unsafe { c_str(instanceName) }.unwrap_or_default();
         let callbacks = if functions.is_null() {
             None
         } else {
-            Some(*functions)
+            // SAFETY: non-null (checked above); the master passes a valid
+            // fmi2CallbackFunctions (FMI 2.0.4 §2.1.5), copied here (it is plain data).
+            Some(unsafe { *functions })
         };
         let log = Log::new(
             callbacks.and_then(|f| f.logger),
@@ -276,10 +284,12 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 if fmuType == FMI2_MODEL_EXCHANGE { "Model Exchange" } else { "unknown" }
             ));
         }
-        let Some(guid) = c_str(fmuGUID) else {
+        // SAFETY: NULL or an fmi2String (FMI 2.0.4 §2.1.2, §2.1.5).
+        let Some(guid) = (unsafe { c_str(fmuGUID) }) else {
             return fail("fmuGUID is NULL".into());
         };
-        let location = c_str(fmuResourceLocation).unwrap_or_default();
+        // SAFETY: NULL or an fmi2String (FMI 2.0.4 §2.1.2, §2.1.5).
+        let location = unsafe { c_str(fmuResourceLocation) }.unwrap_or_default();
         let dir = if location.is_empty() {
             // No location given: the resources/ of the FMU this library was loaded from.
             match own_resources_dir() {
@@ -331,8 +341,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // variable table cannot represent): say so through the logger, return NULL.
         let _ = catch_unwind(AssertUnwindSafe(|| {
             if !functions.is_null() {
-                let f = *functions;
-                let name = c_str(instanceName).unwrap_or_default();
+                // SAFETY: non-null (checked above), a valid fmi2CallbackFunctions (§2.1.5).
+                let f = unsafe { *functions };
+                // SAFETY: NULL or an fmi2String (FMI 2.0.4 §2.1.2, §2.1.5).
+                let name = unsafe { c_str(instanceName) }.unwrap_or_default();
                 Log::new(f.logger, f.component_environment, &name, false).error(&format!(
                     "fmi2Instantiate: internal error ({}); no instance was created",
                     panic_message(&*p)
@@ -350,9 +362,14 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let mut inst = Box::from_raw(c as *mut Instance);
+        // SAFETY: `c` was live, so it came from Box::into_raw in fmi2Instantiate and was not
+        // freed; it was just unregistered, so no other call can reach it (this runs once).
+        let mut inst = unsafe { Box::from_raw(c as *mut Instance) };
         for addr in inst.fmu_states.drain() {
-            drop(Box::from_raw(addr as *mut FmuStateData));
+            // SAFETY: the registry of the instance's states holds only pointers made by
+            // Box::into_raw (store_state) and not yet freed (fmi2FreeFMUstate unregisters
+            // before it frees); drained here, each is freed once.
+            drop(unsafe { Box::from_raw(addr as *mut FmuStateData) });
         }
         drop(inst);
     }));
@@ -376,7 +393,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                 );
             }
             for k in 0..nCategories {
-                match c_str(*categories.add(k)) {
+                // SAFETY: categories is non-null (checked above) and holds nCategories
+                // elements (FMI 2.0.4 §2.1.5), k < nCategories; each is NULL or an
+                // fmi2String (c_str checks NULL).
+                match unsafe { c_str(*categories.add(k)) } {
                     Some(n) => names.push(n),
                     None => {
                         return fail(
@@ -498,8 +518,11 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Fmi2Status {
     // A panic inside Reset leaves nothing to recover with: Fatal.
     if status == Fmi2Status::Error {
         if let Some(ptr) = instance_ptr(c) {
-            if (*ptr).state == State::Error {
-                (*ptr).state = State::Fatal;
+            // SAFETY: a live instance (checked just now); `guarded` has returned, so no
+            // other reference to it exists (the master calls one instance from one thread).
+            let inst = unsafe { &mut *ptr };
+            if inst.state == State::Error {
+                inst.state = State::Fatal;
                 return Fmi2Status::Fatal;
             }
         }
@@ -514,6 +537,10 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> Fmi2Status {
 /// The common part of fmi2GetReal/Integer/Boolean: check the arrays, bring the model up to
 /// date in InitializationMode ([`prepare_for_get`]), then check each value reference and
 /// write its value.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements, `value` writable (what the master
+/// passes to fmi2GetXXX, FMI 2.0.4 §2.1.7).
 unsafe fn get_values<T>(
     c: fmi2Component,
     func: Func,
@@ -532,14 +559,19 @@ unsafe fn get_values<T>(
         }
         let unbuilt = prepare_for_get(inst);
         for k in 0..nvr {
-            let v = match lookup(&inst.table, &inst.log, func, *vr.add(k), ty) {
+            // SAFETY: vr is non-null (checked above) with nvr elements (the contract), k < nvr.
+            let r = unsafe { *vr.add(k) };
+            let v = match lookup(&inst.table, &inst.log, func, r, ty) {
                 Ok(v) => v,
                 Err(s) => return s,
             };
             if let Some(s) = unreadable(inst, func, v, unbuilt.as_ref()) {
                 return s;
             }
-            *value.add(k) = read(inst, v.id);
+            let x = read(inst, v.id);
+            // SAFETY: value is non-null (checked above) with nvr writable elements (the
+            // contract), k < nvr.
+            unsafe { *value.add(k) = x };
         }
         Fmi2Status::OK
     })
@@ -552,9 +584,12 @@ pub unsafe extern "C" fn fmi2GetReal(
     nvr: usize,
     value: *mut fmi2Real,
 ) -> Fmi2Status {
-    get_values(c, Func::GetReal, vr, nvr, value, "Real", |inst, id| {
-        vars::get_real(&inst.table, &inst.model, id)
-    })
+    // SAFETY: the master's arrays of nvr elements (FMI 2.0.4 §2.1.7), get_values' contract.
+    unsafe {
+        get_values(c, Func::GetReal, vr, nvr, value, "Real", |inst, id| {
+            vars::get_real(&inst.table, &inst.model, id)
+        })
+    }
 }
 
 #[no_mangle]
@@ -564,15 +599,18 @@ pub unsafe extern "C" fn fmi2GetInteger(
     nvr: usize,
     value: *mut fmi2Integer,
 ) -> Fmi2Status {
-    get_values(
-        c,
-        Func::GetInteger,
-        vr,
-        nvr,
-        value,
-        "Integer",
-        |inst, id| vars::get_integer(&inst.table, &inst.model, id),
-    )
+    // SAFETY: the master's arrays of nvr elements (FMI 2.0.4 §2.1.7), get_values' contract.
+    unsafe {
+        get_values(
+            c,
+            Func::GetInteger,
+            vr,
+            nvr,
+            value,
+            "Integer",
+            |inst, id| vars::get_integer(&inst.table, &inst.model, id),
+        )
+    }
 }
 
 #[no_mangle]
@@ -582,15 +620,18 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> Fmi2Status {
-    get_values(
-        c,
-        Func::GetBoolean,
-        vr,
-        nvr,
-        value,
-        "Boolean",
-        |inst, id| vars::get_boolean(&inst.model, id) as fmi2Boolean,
-    )
+    // SAFETY: the master's arrays of nvr elements (FMI 2.0.4 §2.1.7), get_values' contract.
+    unsafe {
+        get_values(
+            c,
+            Func::GetBoolean,
+            vr,
+            nvr,
+            value,
+            "Boolean",
+            |inst, id| vars::get_boolean(&inst.model, id) as fmi2Boolean,
+        )
+    }
 }
 
 #[no_mangle]
@@ -608,7 +649,9 @@ pub unsafe extern "C" fn fmi2GetString(
         if let Err(s) = non_null(inst, F, vr, nvr, value as *const fmi2String) {
             return s;
         }
-        match lookup(&inst.table, &inst.log, F, *vr, "String") {
+        // SAFETY: vr is non-null (checked above) and holds nvr >= 1 elements (FMI 2.0.4
+        // §2.1.7). Only vr[0] is read: this FMU has no String variable, so it is refused.
+        match lookup(&inst.table, &inst.log, F, unsafe { *vr }, "String") {
             Ok(_) => Fmi2Status::OK,
             Err(s) => s,
         }
@@ -618,6 +661,11 @@ pub unsafe extern "C" fn fmi2GetString(
 /// The common part of the fmi2Set* functions: check every value first (type, causality and
 /// variability against the state, range), then apply them all, so a refused call changes
 /// nothing. `value(k)` reads value[k]; it is called only after vr[k] was found valid.
+///
+/// # Safety
+/// `vr` and `value` are NULL or point to `nvr` elements (what the master passes to
+/// fmi2SetXXX, FMI 2.0.4 §2.1.7), and `to_value(k)` is sound for every k < nvr once `value`
+/// is non-null.
 unsafe fn set_values(
     c: fmi2Component,
     func: Func,
@@ -635,12 +683,15 @@ unsafe fn set_values(
             return s;
         }
         for k in 0..nvr {
-            if let Err(s) = check_settable(inst, func, *vr.add(k), to_value(k), ty) {
+            // SAFETY: vr is non-null (checked above) with nvr elements (the contract), k < nvr.
+            let r = unsafe { *vr.add(k) };
+            if let Err(s) = check_settable(inst, func, r, to_value(k), ty) {
                 return s;
             }
         }
         for k in 0..nvr {
-            let (r, value) = (*vr.add(k), to_value(k));
+            // SAFETY: as in the loop above.
+            let (r, value) = (unsafe { *vr.add(k) }, to_value(k));
             let Some(var) = inst.table.get(r) else {
                 return fail(
                     inst,
@@ -705,9 +756,11 @@ pub unsafe extern "C" fn fmi2SetReal(
     nvr: usize,
     value: *const fmi2Real,
 ) -> Fmi2Status {
-    set_values(c, Func::SetReal, vr, nvr, value, "Real", |k| {
-        Value::Real(*value.add(k))
-    })
+    // SAFETY: set_values calls this with k < nvr only, after checking value is non-null;
+    // the master passes nvr values (FMI 2.0.4 §2.1.7).
+    let read = |k: usize| Value::Real(unsafe { *value.add(k) });
+    // SAFETY: the master's arrays of nvr elements (FMI 2.0.4 §2.1.7), set_values' contract.
+    unsafe { set_values(c, Func::SetReal, vr, nvr, value, "Real", read) }
 }
 
 #[no_mangle]
@@ -717,9 +770,11 @@ pub unsafe extern "C" fn fmi2SetInteger(
     nvr: usize,
     value: *const fmi2Integer,
 ) -> Fmi2Status {
-    set_values(c, Func::SetInteger, vr, nvr, value, "Integer", |k| {
-        Value::Integer(*value.add(k))
-    })
+    // SAFETY: set_values calls this with k < nvr only, after checking value is non-null;
+    // the master passes nvr values (FMI 2.0.4 §2.1.7).
+    let read = |k: usize| Value::Integer(unsafe { *value.add(k) });
+    // SAFETY: the master's arrays of nvr elements (FMI 2.0.4 §2.1.7), set_values' contract.
+    unsafe { set_values(c, Func::SetInteger, vr, nvr, value, "Integer", read) }
 }
 
 #[no_mangle]
@@ -729,9 +784,11 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> Fmi2Status {
-    set_values(c, Func::SetBoolean, vr, nvr, value, "Boolean", |k| {
-        Value::Boolean(*value.add(k) != FMI2_FALSE)
-    })
+    // SAFETY: set_values calls this with k < nvr only, after checking value is non-null;
+    // the master passes nvr values (FMI 2.0.4 §2.1.7).
+    let read = |k: usize| Value::Boolean(unsafe { *value.add(k) } != FMI2_FALSE);
+    // SAFETY: the master's arrays of nvr elements (FMI 2.0.4 §2.1.7), set_values' contract.
+    unsafe { set_values(c, Func::SetBoolean, vr, nvr, value, "Boolean", read) }
 }
 
 #[no_mangle]
@@ -749,7 +806,9 @@ pub unsafe extern "C" fn fmi2SetString(
         if let Err(s) = non_null(inst, F, vr, nvr, value) {
             return s;
         }
-        match lookup(&inst.table, &inst.log, F, *vr, "String") {
+        // SAFETY: vr is non-null (checked above) and holds nvr >= 1 elements (FMI 2.0.4
+        // §2.1.7). Only vr[0] is read: this FMU has no String variable, so it is refused.
+        match lookup(&inst.table, &inst.log, F, unsafe { *vr }, "String") {
             Ok(_) => Fmi2Status::OK,
             Err(s) => s,
         }
@@ -773,19 +832,31 @@ fn state_data(inst: &Instance) -> FmuStateData {
 
 /// Store `data` in `*slot`: a new state when `*slot` is NULL, else overwrite the state
 /// `*slot` points to (which must be one of this instance's).
+///
+/// `inst.fmu_states` holds exactly the states of this instance that are alive: each was
+/// made here by `Box::into_raw` and is unregistered before it is freed (fmi2FreeFMUstate,
+/// fmi2FreeInstance). A pointer found in it may be dereferenced; any other is refused.
+///
+/// # Safety
+/// `slot` is non-null and points to the master's readable and writable `fmi2FMUstate`
+/// (the `FMUstate` argument of fmi2GetFMUstate / fmi2DeSerializeFMUstate, FMI 2.0.4 §2.1.8).
 unsafe fn store_state(
     inst: &mut Instance,
     func: Func,
     slot: *mut fmi2FMUstate,
     data: FmuStateData,
 ) -> Fmi2Status {
-    let existing = *slot;
+    // SAFETY: a valid, non-null fmi2FMUstate* (this function's contract).
+    let existing = unsafe { *slot };
     if existing.is_null() {
         let p = Box::into_raw(Box::new(data));
         inst.fmu_states.insert(p as usize);
-        *slot = p as fmi2FMUstate;
+        // SAFETY: as above.
+        unsafe { *slot = p as fmi2FMUstate };
     } else if inst.fmu_states.contains(&(existing as usize)) {
-        *(existing as *mut FmuStateData) = data;
+        // SAFETY: a registered state: a live FmuStateData of this instance's (see above),
+        // not borrowed elsewhere (we hold the instance mutably).
+        unsafe { *(existing as *mut FmuStateData) = data };
     } else {
         return fail(
             inst,
@@ -796,11 +867,12 @@ unsafe fn store_state(
     Fmi2Status::OK
 }
 
-unsafe fn registered<'a>(
+/// The state `state` points to, if it is one of this instance's (else logged and refused).
+fn registered(
     inst: &Instance,
     func: Func,
     state: fmi2FMUstate,
-) -> Result<&'a FmuStateData, Fmi2Status> {
+) -> Result<&FmuStateData, Fmi2Status> {
     if state.is_null() {
         return Err(fail(inst, func, "FMUstate is NULL"));
     }
@@ -811,7 +883,9 @@ unsafe fn registered<'a>(
             "FMUstate is not a state of this instance (made by another instance, or already freed)",
         ));
     }
-    Ok(&*(state as *const FmuStateData))
+    // SAFETY: a registered state, so a live FmuStateData (see store_state); it is freed only
+    // through a `&mut Instance`, which cannot exist while this borrow of `inst` does.
+    Ok(unsafe { &*(state as *const FmuStateData) })
 }
 
 #[no_mangle]
@@ -827,7 +901,8 @@ pub unsafe extern "C" fn fmi2GetFMUstate(
         let data = state_data(inst);
         inst.log
             .event(|| format!("fmi2GetFMUstate at t = {}", Num(data.time)));
-        store_state(inst, F, FMUstate, data)
+        // SAFETY: non-null (checked above), the master's fmi2FMUstate* (FMI 2.0.4 §2.1.8).
+        unsafe { store_state(inst, F, FMUstate, data) }
     })
 }
 
@@ -867,15 +942,22 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> Fmi2Status {
     const F: Func = Func::FreeFMUstate;
     guarded(c, F, |inst| {
-        if FMUstate.is_null() || (*FMUstate).is_null() {
+        if FMUstate.is_null() {
             return Fmi2Status::OK;
         }
-        let p = *FMUstate;
+        // SAFETY: non-null (checked above), the master's fmi2FMUstate* (FMI 2.0.4 §2.1.8).
+        let p = unsafe { *FMUstate };
+        if p.is_null() {
+            return Fmi2Status::OK;
+        }
         if !inst.fmu_states.remove(&(p as usize)) {
             return fail(inst, F, "FMUstate is not a state of this instance (made by another instance, or already freed)");
         }
-        drop(Box::from_raw(p as *mut FmuStateData));
-        *FMUstate = std::ptr::null_mut();
+        // SAFETY: it was registered, so made by Box::into_raw and alive (see store_state);
+        // just unregistered, so freed once.
+        drop(unsafe { Box::from_raw(p as *mut FmuStateData) });
+        // SAFETY: as the read above.
+        unsafe { *FMUstate = std::ptr::null_mut() };
         Fmi2Status::OK
     })
 }
@@ -897,7 +979,8 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
         };
         match snapshot::serialize(data, &inst.guid) {
             Ok(bytes) => {
-                *size = bytes.len();
+                // SAFETY: non-null (checked above), the master's size_t (FMI 2.0.4 §2.1.8).
+                unsafe { *size = bytes.len() };
                 Fmi2Status::OK
             }
             Err(e) => fail(inst, F, e),
@@ -932,7 +1015,11 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 format!("size = {size} is out of range: the state needs {} bytes (fmi2SerializedFMUstateSize)", bytes.len()),
             );
         }
-        std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, bytes.len());
+        // SAFETY: serializedState is non-null (checked above) and holds `size` writable bytes
+        // (FMI 2.0.4 §2.1.8), size >= bytes.len() (checked above); our own Vec cannot overlap.
+        unsafe {
+            std::ptr::copy_nonoverlapping(bytes.as_ptr(), serializedState as *mut u8, bytes.len())
+        };
         Fmi2Status::OK
     })
 }
@@ -955,7 +1042,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let bytes: &[u8] = if size == 0 {
             &[]
         } else {
-            std::slice::from_raw_parts(serializedState as *const u8, size)
+            // SAFETY: non-null (checked above for size > 0) and holds `size` readable bytes
+            // (FMI 2.0.4 §2.1.8), which the master does not change during the call.
+            unsafe { std::slice::from_raw_parts(serializedState as *const u8, size) }
         };
         let data = match snapshot::deserialize(bytes, &inst.guid) {
             Ok(d) => d,
@@ -979,7 +1068,8 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 "the state claims state machine state Fatal, which is never saved",
             );
         }
-        store_state(inst, F, FMUstate, data)
+        // SAFETY: non-null (checked above), the master's fmi2FMUstate* (FMI 2.0.4 §2.1.8).
+        unsafe { store_state(inst, F, FMUstate, data) }
     })
 }
 
@@ -1214,7 +1304,8 @@ pub unsafe extern "C" fn fmi2GetStatus(
             return fail(inst, F, "value is NULL");
         }
         if s == FMI2_DO_STEP_STATUS {
-            *value = inst.last_step_status;
+            // SAFETY: non-null (checked above), the master's fmi2Status (FMI 2.0.4 §4.2.3).
+            unsafe { *value = inst.last_step_status };
             return Fmi2Status::OK;
         }
         fail(inst, F, format!("{} is not available here (fmi2DoStep never returns fmi2Pending); fmi2GetStatus answers fmi2DoStepStatus", status_kind_name(s)))
@@ -1233,7 +1324,8 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
             return fail(inst, F, "value is NULL");
         }
         if s == FMI2_LAST_SUCCESSFUL_TIME {
-            *value = inst.last_successful_time;
+            // SAFETY: non-null (checked above), the master's fmi2Real (FMI 2.0.4 §4.2.3).
+            unsafe { *value = inst.last_successful_time };
             return Fmi2Status::OK;
         }
         fail(
@@ -1279,11 +1371,13 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
             // FMI 2.0.4 §4.2.3: fmi2Terminated tells the master that the slave wants to end
             // the simulation; so it does after a track failure (fmi2Discard). A master may
             // still restore an earlier state (fmi2SetFMUstate clears it) and go on.
-            *value = if inst.last_step_status == Fmi2Status::Discard {
+            let terminated = if inst.last_step_status == Fmi2Status::Discard {
                 FMI2_TRUE
             } else {
                 FMI2_FALSE
             };
+            // SAFETY: non-null (checked above), the master's fmi2Boolean (FMI 2.0.4 §4.2.3).
+            unsafe { *value = terminated };
             return Fmi2Status::OK;
         }
         fail(

@@ -17,12 +17,8 @@
 //!
 //! See `docs/fmu.md` for the behaviour a master can rely on.
 
-#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
-// The C entry points still rely on their `unsafe fn` bodies being unsafe blocks (50 sites):
-// to be given explicit `unsafe {}` blocks with SAFETY comments once the fixes under way in
-// api.rs are merged, so that the two do not collide.
-#[allow(unsafe_op_in_unsafe_fn)]
 pub mod api;
 pub mod ffi;
 pub mod instance;

@@ -12,7 +12,7 @@
 //!
 //! Depends on the physics (tracksettle-physics) and on no FMI binding.
 
-#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub mod elf;
 pub mod laws;

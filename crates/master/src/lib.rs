@@ -11,7 +11,7 @@
 //! * [`plots`]: the paper's Figures 8, 9 and 12 from the outputs; [`study`]: the case-study
 //!   comparisons (`tracksettle study case1|case2`).
 
-#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub mod config;
 pub mod mock;

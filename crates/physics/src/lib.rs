@@ -18,7 +18,7 @@
 //! SI units everywhere inside; laws whose published constants assume other units convert
 //! at their own edge and say so.
 
-#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub mod contact;
 pub mod dynamics;
