@@ -6,45 +6,35 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-/// Every function of the FMI 2.0 Co-Simulation interface (FMI 2.0.4 §2.1 and §4.2:
-/// fmi2FunctionTypes.h, the common functions and the Co-Simulation ones).
-const FMI2_CS_FUNCTIONS: [&str; 34] = [
-    "fmi2GetTypesPlatform",
-    "fmi2GetVersion",
-    "fmi2SetDebugLogging",
-    "fmi2Instantiate",
-    "fmi2FreeInstance",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
+/// Every function of the FMI 2.0 Co-Simulation interface (FMI 2.0.4 §2.1 and §4.2), from
+/// the one list the packager checks binaries against (crates/fmu/src/fmi2_cs_functions.txt).
+fn fmi2_cs_functions() -> BTreeSet<String> {
+    tracksettle_fmu::elf::fmi2_cs_functions()
+        .map(str::to_string)
+        .collect()
+}
 
+#[test]
+fn the_list_of_fmi2_cs_functions_holds_the_34_of_the_standard() {
+    let names: Vec<&str> = tracksettle_fmu::elf::fmi2_cs_functions().collect();
+    // 25 common functions (§2.1) and 9 of Co-Simulation (§4.2), each once.
+    assert_eq!(names.len(), 34, "{names:?}");
+    assert_eq!(fmi2_cs_functions().len(), 34, "a name repeats: {names:?}");
+    for n in &names {
+        assert!(
+            n.starts_with("fmi2") && n[4..].chars().all(|c| c.is_ascii_alphabetic()),
+            "{n:?} is not an fmi2 function name"
+        );
+    }
+    for n in [
+        "fmi2Instantiate",
+        "fmi2DoStep",
+        "fmi2GetStringStatus",
+        "fmi2SetFMUstate",
+    ] {
+        assert!(names.contains(&n), "{n} is missing");
+    }
+}
 fn library_path() -> PathBuf {
     // The test executable is target/<profile>/deps/fmi_exports-…; cargo builds the cdylib of
     // the tracksettle-fmi2 dependency next to it.
@@ -75,7 +65,7 @@ fn dynamic_symbols(lib: &Path) -> BTreeSet<String> {
 #[test]
 fn the_fmu_library_exports_exactly_the_fmi2_cs_functions() {
     let have = dynamic_symbols(&library_path());
-    let want: BTreeSet<String> = FMI2_CS_FUNCTIONS.iter().map(|s| s.to_string()).collect();
+    let want = fmi2_cs_functions();
     let extra: Vec<_> = have.difference(&want).collect();
     let missing: Vec<_> = want.difference(&have).collect();
     assert!(

@@ -1,7 +1,7 @@
 //! What the packager checks of the binary it ships as `binaries/linux64/<id>.so`: an ELF
 //! shared object (not an executable, not any other file) whose dynamic symbol table exports
 //! every `fmi2*` function of the Co-Simulation interface (FMI 2.0.4 §2.1 and §4.2; the
-//! list is [`FMI2_CS_FUNCTIONS`]). Read with bounds checks from the bytes alone: the
+//! list is [`fmi2_cs_functions`]). Read with bounds checks from the bytes alone: the
 //! library is never loaded (loading runs its constructors).
 //!
 //! ELF64 little-endian layout (System V gABI, "ELF-64 Object File Format" 1.5):
@@ -9,45 +9,19 @@
 //! e_shentsize/e_shnum @58/@60; section header sh_type @4, sh_offset @24, sh_size @32,
 //! sh_link @40, sh_entsize @56; symbol st_name @0, st_info @4, st_other @5, st_shndx @6.
 
-/// The functions an FMI 2.0 Co-Simulation binary exports (FMI 2.0.4 §2.1.1 "common
-/// functions" and §4.2 "Co-Simulation"; fmi2FunctionTypes.h), without the `fmi2` prefix.
-/// tests/fmi_exports.rs checks the FMU library exports exactly these.
-pub const FMI2_CS_FUNCTIONS: [&str; 34] = [
-    "GetTypesPlatform",
-    "GetVersion",
-    "SetDebugLogging",
-    "Instantiate",
-    "FreeInstance",
-    "SetupExperiment",
-    "EnterInitializationMode",
-    "ExitInitializationMode",
-    "Terminate",
-    "Reset",
-    "GetReal",
-    "GetInteger",
-    "GetBoolean",
-    "GetString",
-    "SetReal",
-    "SetInteger",
-    "SetBoolean",
-    "SetString",
-    "GetFMUstate",
-    "SetFMUstate",
-    "FreeFMUstate",
-    "SerializedFMUstateSize",
-    "SerializeFMUstate",
-    "DeSerializeFMUstate",
-    "GetDirectionalDerivative",
-    "SetRealInputDerivatives",
-    "GetRealOutputDerivatives",
-    "DoStep",
-    "CancelStep",
-    "GetStatus",
-    "GetRealStatus",
-    "GetIntegerStatus",
-    "GetBooleanStatus",
-    "GetStringStatus",
-];
+/// The functions an FMI 2.0 Co-Simulation binary exports (FMI 2.0.4 §2.1 "common
+/// functions" and §4.2 "Co-Simulation"; fmi2FunctionTypes.h), one name a line, `#` comments:
+/// `fmi2_cs_functions.txt`, the one list (tests/fmi_exports.rs checks the library cargo
+/// builds against it, tests/python/test_portable_binary.py the binary of the packaged FMU).
+pub const FMI2_CS_FUNCTIONS_FILE: &str = include_str!("fmi2_cs_functions.txt");
+
+/// The names of [`FMI2_CS_FUNCTIONS_FILE`], in its order (34 of them).
+pub fn fmi2_cs_functions() -> impl Iterator<Item = &'static str> {
+    FMI2_CS_FUNCTIONS_FILE
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+}
 
 const ET_DYN: u16 = 3;
 const PT_INTERP: u32 = 3;
@@ -156,17 +130,15 @@ fn exported_functions(b: &[u8]) -> Result<Vec<&str>, String> {
 /// Co-Simulation interface; else what is wrong, in a few words (the missing functions named).
 pub fn check_fmu_binary(bytes: &[u8]) -> Result<(), String> {
     let exported = exported_functions(bytes)?;
-    let missing: Vec<String> = FMI2_CS_FUNCTIONS
-        .iter()
-        .map(|name| format!("fmi2{name}"))
-        .filter(|f| !exported.contains(&f.as_str()))
+    let missing: Vec<&str> = fmi2_cs_functions()
+        .filter(|f| !exported.contains(f))
         .collect();
     match missing.len() {
         0 => Ok(()),
         n => Err(format!(
             "a shared object that does not export {n} of the {} fmi2 Co-Simulation functions ({}{})",
-            FMI2_CS_FUNCTIONS.len(),
-            missing.iter().take(4).cloned().collect::<Vec<_>>().join(", "),
+            fmi2_cs_functions().count(),
+            missing[..n.min(4)].join(", "),
             if n > 4 { ", ..." } else { "" }
         )),
     }
