@@ -1,6 +1,7 @@
 """Fixtures for the fmpy tests: the default FMU and small custom-track FMUs, all built from
-the current sources (scripts/build-fmu: cargo build --release + the packager), so the FMU and
-the native `tracksettle native-run` side always come from the same build."""
+the current sources (scripts/build-fmu: cargo build --release, the FMU's binary for glibc 2.17
+with cargo zigbuild, the packager), so the FMU and the native `tracksettle native-run` side
+always come from the same sources."""
 import os
 import shutil
 import subprocess
@@ -29,9 +30,9 @@ def default_fmu(built):
 
 
 def package(track, out, *extra):
+    """An FMU of `track`, with the same binary as the default FMU (scripts/build-fmu)."""
     subprocess.run(
-        [TRACKSETTLE, "package", "--track", track, "-o", out,
-         "--binary", os.path.join(ROOT, "target", "release", "libtracksettle_fmi2.so"), *extra],
+        ["bash", os.path.join(ROOT, "scripts", "build-fmu"), "--track", track, "-o", out, *extra],
         check=True, cwd=ROOT, stdout=subprocess.DEVNULL,
     )
     return out
