@@ -12,17 +12,13 @@
 //!
 //! The library exports the `fmi2*` functions and nothing else: rustc exports the
 //! `#[no_mangle]` functions of the crate and of every dependency, so no dependency may have
-//! any (the importer's fmi-sys had `callback_log`); `tests/fmi_exports.rs` reads the built
+//! any (the importer's fmi-sys had `callback_log`); `tests/fmu/exports.rs` reads the built
 //! library's dynamic symbols and the dependency graph.
 //!
 //! See `docs/fmu.md` for the behaviour a master can rely on.
 
-#![deny(unsafe_op_in_unsafe_fn)]
+#![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
-// The C entry points still rely on their `unsafe fn` bodies being unsafe blocks (50 sites):
-// to be given explicit `unsafe {}` blocks with SAFETY comments once the fixes under way in
-// api.rs are merged, so that the two do not collide.
-#[allow(unsafe_op_in_unsafe_fn)]
 pub mod api;
 pub mod ffi;
 pub mod instance;
