@@ -4,6 +4,7 @@ mod figures;
 mod package;
 mod passage;
 mod run;
+mod track;
 
 use clap::{Parser, Subcommand};
 
@@ -20,19 +21,21 @@ pub struct Cli {
 
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Run one vehicle passage and print the per-sleeper peak response (issue 2).
+    /// Run one vehicle passage and print the per-sleeper peak response.
     Passage(passage::PassageArgs),
-    /// Figure 1: settlement at 100 000 cycles from Table 1's equations (issue 3).
+    /// Figure 1: settlement at 100 000 cycles from Table 1's equations.
     Figure1(figures::Figure1Args),
-    /// Figure 5: cyclic stress–strain response of the semi-analytical model (issue 3).
+    /// Figure 5: cyclic stress–strain response of the semi-analytical model.
     Figure5(figures::Figure5Args),
-    /// Build TrackSettlement.fmu for a track file (issue 4).
+    /// Make a seeded trackbed-stiffness file (a track) from a sleeper count, a mean and an SD.
+    Track(track::TrackArgs),
+    /// Build TrackSettlement.fmu for a track file.
     Package(package::PackageArgs),
-    /// Run the FMU's co-simulation model natively (no FMU) and print settlements per passage as CSV (issue 4).
+    /// Run the FMU's co-simulation model natively (no FMU) and print settlements per passage as CSV.
     NativeRun(package::NativeRunArgs),
-    /// Run the long-term settlement loop from a TOML configuration through an FMU (issue 5).
+    /// Run the long-term settlement loop from a TOML configuration through an FMU.
     Run(run::RunArgs),
-    /// Run a whole case study comparison (issue 5).
+    /// Run a whole case study comparison.
     Study(run::StudyArgs),
 }
 
@@ -41,6 +44,7 @@ pub fn dispatch(cli: Cli) -> tracksettle::Result<()> {
         Command::Passage(a) => passage::run(a),
         Command::Figure1(a) => figures::figure1(a),
         Command::Figure5(a) => figures::figure5(a),
+        Command::Track(a) => track::run(a),
         Command::Package(a) => package::run(a),
         Command::NativeRun(a) => package::native_run(a),
         Command::Run(a) => run::run(a),

@@ -10,21 +10,23 @@ use tracksettle::fmi2::vars::{self, VarTable};
 use tracksettle::model::{Model, StepOutcome};
 use tracksettle::{Error, Result};
 
-/// Where the track, vehicle and law defaults of an FMU come from.
+/// The model: track, vehicle and law (for `package`, the FMU's start values; for
+/// `native-run`, what the native model runs with).
 #[derive(clap::Args, Debug, Clone)]
 pub struct ModelSource {
-    /// Track: case1 (80 sleepers, the default FMU), case2 (197 sleepers), or a stiffness file
-    /// (`sleeper,stiffness` CSV, see data/tracks/README.md).
+    /// Track: case1 (80 sleepers), case2 (197 sleepers), or a stiffness file
+    /// (`sleeper,stiffness` CSV, see data/tracks/README.md; `tracksettle track` makes one).
     #[arg(long, default_value = "case1")]
     pub track: String,
-    /// Default vehicle (the FMU's parameter start values): class91 or freight.
+    /// Vehicle preset (paper Table 4): class91 or freight.
     #[arg(long, default_value = "class91")]
     pub vehicle: String,
-    /// Default settlement law (settlement.law start value), 0..5.
+    /// Settlement law (settlement.law): 1 Guérin, 2 Sato, 3 Fröhling, 4 semi-analytical,
+    /// 5 semi-analytical with Eq. 8 integrated, 0 external.
     // A negative number is this option's value (`--law -1` as `--law=-1`), refused in range.
     #[arg(long, default_value_t = 4, allow_negative_numbers = true)]
     pub law: i64,
-    /// Default track.irregularityScale.
+    /// Multiplier on the initial rail irregularity (track.irregularityScale; 0 = smooth rail).
     #[arg(long)]
     pub irregularity_scale: Option<f64>,
 }
@@ -48,7 +50,7 @@ pub struct PackageArgs {
 pub struct NativeRunArgs {
     #[command(flatten)]
     pub source: ModelSource,
-    /// Read the defaults from an FMU's resources/model.json instead of --track/--vehicle/--law.
+    /// Take the model from an FMU's resources/model.json instead of --track/--vehicle/--law.
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Set a parameter or input by its FMU name, e.g. --set settlement.law=2 (repeatable).

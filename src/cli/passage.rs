@@ -24,7 +24,8 @@ pub struct PassageArgs {
     /// Track: case1, case2 or a stiffness file (data/tracks/README.md).
     #[arg(long, default_value = "case1")]
     pub track: String,
-    /// Speed [m/s] (default: the preset's, 200 km/h or 80 km/h).
+    /// Speed [m/s] (km/h ÷ 3.6; default: the preset's, 55.6 m/s = 200 km/h for class91,
+    /// 22.2 m/s = 80 km/h for freight).
     #[arg(long)]
     pub speed: Option<f64>,
     /// Replace every measured sleeper's trackbed stiffness by this value [N/m].
@@ -37,12 +38,12 @@ pub struct PassageArgs {
     /// (at the sleeper–ballast interface, tension-free trackbed, self-weight included).
     #[arg(long, default_value = "rail")]
     pub feedback: String,
-    /// Time step [s] (default: SolverParams::default()).
-    #[arg(long)]
-    pub time_step: Option<f64>,
+    /// Time step of the Newmark integration [s].
+    #[arg(long, default_value_t = SolverParams::default().time_step)]
+    pub time_step: f64,
     /// Rail elements per sleeper bay.
-    #[arg(long)]
-    pub elements_per_bay: Option<usize>,
+    #[arg(long, default_value_t = SolverParams::default().elements_per_bay)]
+    pub elements_per_bay: usize,
     /// Integrate the whole track instead of a window travelling with the vehicle.
     #[arg(long)]
     pub no_window: bool,
@@ -89,13 +90,11 @@ pub fn run(a: PassageArgs) -> Result<()> {
         "interface" => FeedbackMode::SleeperBallast,
         f => return Err(Error::invalid("--feedback", f, "rail or interface")),
     };
-    let mut solver = SolverParams::default();
-    if let Some(dt) = a.time_step {
-        solver.time_step = dt;
-    }
-    if let Some(n) = a.elements_per_bay {
-        solver.elements_per_bay = n;
-    }
+    let mut solver = SolverParams {
+        time_step: a.time_step,
+        elements_per_bay: a.elements_per_bay,
+        ..SolverParams::default()
+    };
     if a.no_window {
         solver.window = false;
     }

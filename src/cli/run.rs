@@ -15,7 +15,8 @@ use tracksettle::FmuPackager;
 pub struct RunArgs {
     /// The run configuration (TOML; see configs/ and docs/master.md).
     pub config: PathBuf,
-    /// The FMU to drive.
+    /// The FMU to drive. When the configuration names a track this FMU does not carry (or
+    /// the file does not exist), an FMU for that track is built under OUT and run instead.
     #[arg(long, default_value = "fmu/TrackSettlement.fmu")]
     pub fmu: PathBuf,
     /// Output directory (history.csv, sleepers.csv, summary.json, figures). Default:

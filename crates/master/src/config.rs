@@ -39,9 +39,13 @@ pub struct Config {
     #[serde(default)]
     pub max_settlement: Option<f64>,
     pub vehicle: VehicleConfig,
+    /// Default: the semi-analytical law with the FMU's constants ([`LawConfig::default`]).
+    #[serde(default)]
     pub law: LawConfig,
     #[serde(default)]
     pub track_parameters: TrackParameters,
+    /// Default: adaptive ΔN with its default tolerances ([`ScheduleConfig::default`]).
+    #[serde(default)]
     pub schedule: ScheduleConfig,
     #[serde(default)]
     pub output: OutputConfig,
@@ -303,6 +307,21 @@ pub struct LawConfig {
     pub semi: BTreeMap<String, f64>,
 }
 
+/// `[law]` left out: the semi-analytical law (closed form, Eqs. 8–14) with the FMU's
+/// constants, the FMU's own default law: of the four, the one the paper develops for
+/// its stress-history and threshold effects (docs/laws.md).
+impl Default for LawConfig {
+    fn default() -> Self {
+        LawConfig {
+            name: LawName::SemiAnalytical,
+            guerin: BTreeMap::new(),
+            sato: BTreeMap::new(),
+            frohling: BTreeMap::new(),
+            semi: BTreeMap::new(),
+        }
+    }
+}
+
 impl LawConfig {
     /// (law key, constants) for every law table.
     pub fn tables(&self) -> [(&'static str, &BTreeMap<String, f64>); 4] {
@@ -335,6 +354,14 @@ pub enum ScheduleConfig {
     },
     /// Step doubling with saved FMU states; see [`crate::schedule`].
     Adaptive(AdaptiveConfig),
+}
+
+/// `[schedule]` left out: adaptive ΔN with the defaults of [`AdaptiveConfig`] (within
+/// ~0.1 % of fixed ΔN = 100 on case study 1, docs/master.md).
+impl Default for ScheduleConfig {
+    fn default() -> Self {
+        ScheduleConfig::Adaptive(AdaptiveConfig::default())
+    }
 }
 
 /// Adaptive ΔN by step doubling. Defaults and their reasoning in `docs/master.md`.
@@ -697,7 +724,7 @@ impl Config {
             .parse()
             .map_err(|e: toml::de::Error| toml_error(text, origin, &e))?;
         check_table("", &table, SCHEMA)?;
-        require(&table, "", &["cycles", "vehicle", "law", "schedule"])?;
+        require(&table, "", &["cycles", "vehicle"])?;
         if let Some(toml::Value::Table(v)) = table.get("vehicle") {
             require(v, "vehicle", &["preset"])?;
         }
@@ -950,6 +977,22 @@ mod tests {
             }
             _ => panic!("wrong schedule"),
         }
+    }
+
+    #[test]
+    fn law_and_schedule_default_to_semi_analytical_and_adaptive() {
+        let c = Config::from_toml_str("cycles = 1000\n[vehicle]\npreset = \"freight\"\n", "test")
+            .unwrap();
+        assert_eq!(c.law.name, LawName::SemiAnalytical);
+        assert_eq!(c.law.name.code(), 4);
+        assert!(c.law.tables().iter().all(|(_, t)| t.is_empty()));
+        assert_eq!(
+            c.schedule,
+            ScheduleConfig::Adaptive(AdaptiveConfig::default())
+        );
+        // A [law] table still needs its name: it is the one choice that table makes.
+        let e = err("cycles = 1000\n[vehicle]\npreset = \"freight\"\n[law]\n");
+        assert!(e.contains("law.name"), "{e}");
     }
 
     #[test]

@@ -116,12 +116,20 @@ pub fn resolve_fmu(
     if built.exists() && fmu_has_track(&built, &want)? {
         return Ok(built);
     }
-    eprintln!(
-        "tracksettle: {} does not carry {}; building {}",
-        fmu.display(),
-        track.display(),
-        built.display()
-    );
+    if fmu.exists() {
+        eprintln!(
+            "tracksettle: {} does not carry {}; building {}",
+            fmu.display(),
+            track.display(),
+            built.display()
+        );
+    } else {
+        eprintln!(
+            "tracksettle: building {} for {} (an FMU carries its track)",
+            built.display(),
+            track.display()
+        );
+    }
     if let Some(d) = built.parent() {
         std::fs::create_dir_all(d)?;
     }

@@ -1,0 +1,265 @@
+//! A newcomer's first hour through the built binary: a track made from a count, a mean and
+//! an SD (`tracksettle track`), the minimal configuration (track, vehicle, cycles) run
+//! through an FMU that `run` builds for that track, and help texts free of internal
+//! references.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use tracksettle::track::cases::mean_sd;
+use tracksettle::track::parse_stiffness_csv;
+
+fn bin(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tracksettle"))
+        .args(args)
+        .output()
+        .expect("run tracksettle")
+}
+
+fn ok(args: &[&str]) -> Output {
+    let out = bin(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+fn tmp(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("tracksettle-quick-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// `tracksettle track ARGS` to standard output: the stiffness sample [N/m].
+fn track(args: &[&str]) -> (String, Vec<f64>) {
+    let mut all = vec!["track"];
+    all.extend_from_slice(args);
+    let text = String::from_utf8(ok(&all).stdout).unwrap();
+    let k = parse_stiffness_csv(&text, "stdout").unwrap();
+    (text, k)
+}
+
+#[test]
+fn track_has_the_requested_count_mean_and_sd_and_is_seeded() {
+    let d = tmp("track");
+    let file = d.join("my.csv");
+    let args = [
+        "--sleepers",
+        "100",
+        "--mean",
+        "50e6",
+        "--sd",
+        "10e6",
+        "--seed",
+        "1",
+    ];
+    let mut with_o = vec!["track"];
+    with_o.extend_from_slice(&args);
+    with_o.extend_from_slice(&["-o", file.to_str().unwrap()]);
+    let said = String::from_utf8(ok(&with_o).stdout).unwrap();
+    assert!(said.contains("100 sleepers, lognormal"), "{said}");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let k = parse_stiffness_csv(&text, "my.csv").unwrap();
+    assert_eq!(k.len(), 100);
+    // The sample is scaled to the requested statistics, not only drawn from them: far
+    // inside the sampling error of 100 values (1 MN/m on the mean).
+    let (m, s) = mean_sd(&k);
+    assert!((m - 50e6).abs() < 1e3, "mean {m}");
+    assert!((s - 10e6).abs() < 1e3, "sd {s}");
+    // Lognormal: positive and right-skewed (mean above the median).
+    let mut sorted = k.clone();
+    sorted.sort_by(f64::total_cmp);
+    assert!(sorted[0] > 0.0);
+    assert!(m > 0.5 * (sorted[49] + sorted[50]), "not right-skewed");
+    // The same seed gives the same file, another seed another sample.
+    let (again, _) = track(&args);
+    assert_eq!(again, text);
+    let (_, other) = track(&[
+        "--sleepers",
+        "100",
+        "--mean",
+        "50e6",
+        "--sd",
+        "10e6",
+        "--seed",
+        "2",
+    ]);
+    assert_ne!(other, k);
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn normal_track_stays_within_its_clamp() {
+    let (text, k) = track(&[
+        "--sleepers",
+        "400",
+        "--mean",
+        "80e6",
+        "--sd",
+        "15e6",
+        "--distribution",
+        "normal",
+        "--min",
+        "60e6",
+        "--max",
+        "132e6",
+        "--seed",
+        "7",
+    ]);
+    assert!(
+        text.contains("normal clamped to [6e7, 1.32e8] N/m"),
+        "{text}"
+    );
+    assert_eq!(k.len(), 400);
+    assert!(k.iter().all(|v| (60e6..=132e6).contains(v)));
+    assert!(k.contains(&60e6), "the clamp was never reached");
+    let (m, s) = mean_sd(&k);
+    assert!((m - 80e6).abs() < 1e3 && (s - 15e6).abs() < 1e3, "{m} {s}");
+}
+
+#[test]
+fn track_refuses_what_it_cannot_make() {
+    for (args, part) in [
+        (
+            &["--sleepers", "1", "--mean", "50e6", "--sd", "1e6"][..],
+            "--sleepers",
+        ),
+        (
+            &["--sleepers", "10", "--mean", "-5", "--sd", "1e6"][..],
+            "--mean",
+        ),
+        (
+            &["--sleepers", "10", "--mean", "50e6", "--sd", "0"][..],
+            "--sd",
+        ),
+        // mean − 3 SD < 0: a normal sample needs a positive lower clamp.
+        (
+            &[
+                "--sleepers",
+                "10",
+                "--mean",
+                "36e6",
+                "--sd",
+                "22e6",
+                "--distribution",
+                "normal",
+            ][..],
+            "--min",
+        ),
+        (
+            &[
+                "--sleepers",
+                "10",
+                "--mean",
+                "50e6",
+                "--sd",
+                "1e6",
+                "--min",
+                "1e6",
+            ][..],
+            "--min",
+        ),
+    ] {
+        let mut all = vec!["track"];
+        all.extend_from_slice(args);
+        let out = bin(&all);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
+        assert!(
+            err.starts_with("tracksettle: error: ") && err.contains(part),
+            "{args:?}: {err}"
+        );
+    }
+}
+
+#[test]
+fn minimal_configuration_runs_and_builds_its_fmu() {
+    let d = tmp("minimal");
+    ok(&[
+        "track",
+        "--sleepers",
+        "12",
+        "--mean",
+        "50e6",
+        "--sd",
+        "10e6",
+        "-o",
+        d.join("my.csv").to_str().unwrap(),
+    ]);
+    // Track, vehicle, cycles: the law and the schedule take their defaults.
+    std::fs::write(
+        d.join("my.toml"),
+        "track = \"my.csv\"\ncycles = 300\n[vehicle]\npreset = \"freight\"\n[output]\nplots = false\n",
+    )
+    .unwrap();
+    let out_dir = d.join("out");
+    let missing = d.join("no-such.fmu");
+    let out = ok(&[
+        "run",
+        d.join("my.toml").to_str().unwrap(),
+        "--fmu",
+        missing.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+        "-q",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    // No FMU was given that could fail to carry the track: it is built, and said so.
+    assert!(!err.contains("does not carry"), "{err}");
+    assert!(
+        err.contains("building") && err.contains("TrackSettlement-my.fmu"),
+        "{err}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out_dir.join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["complete"], true);
+    assert_eq!(summary["cycles"], 300.0);
+    assert_eq!(summary["config"]["law"]["name"], "semi-analytical");
+    assert_eq!(summary["config"]["schedule"]["kind"], "adaptive");
+    let sleepers = std::fs::read_to_string(out_dir.join("sleepers.csv")).unwrap();
+    assert_eq!(sleepers.lines().count(), 1 + 12, "{sleepers}");
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn help_texts_name_no_issues_and_no_code() {
+    let subcommands = [
+        "passage",
+        "figure1",
+        "figure5",
+        "track",
+        "package",
+        "native-run",
+        "run",
+        "study",
+    ];
+    let mut helps = vec![String::from_utf8(ok(&["--help"]).stdout).unwrap()];
+    for s in subcommands {
+        helps.push(String::from_utf8(ok(&[s, "--help"]).stdout).unwrap());
+    }
+    for h in &helps {
+        let lower = h.to_lowercase();
+        for bad in [
+            "(issue",
+            "issue 1",
+            "issue 2",
+            "issue 3",
+            "issue 4",
+            "issue 5",
+            "::default()",
+        ] {
+            assert!(!lower.contains(bad), "{bad:?} in:\n{h}");
+        }
+    }
+    let passage = &helps[1];
+    assert!(passage.contains("[default: 0.0002]"), "{passage}");
+    let native = &helps[1 + subcommands.iter().position(|s| *s == "native-run").unwrap()];
+    assert!(
+        !native.contains("start value"),
+        "package's wording in native-run:\n{native}"
+    );
+}
