@@ -3,7 +3,8 @@
 
 One fmi2DoStep of passageDuration is one vehicle passage; at its end the FMU applies
 cyclesPerPassage (delta N) load cycles of the selected law. This script instantiates
-TrackSettlement.fmu, sets the parameters and the law from the command line, steps passage
+TrackSettlement.fmu, sets the vehicle (a preset from the FMU's resources/vehicles/, every
+vehicle parameter of it), the parameters and the law from the command line, steps passage
 by passage until the requested number of cycles, writes the statistics per passage to a CSV
 (and, with --sleepers, every sleeper's settlement), and plots mean and max settlement
 against N with matplotlib.
@@ -11,8 +12,13 @@ against N with matplotlib.
 Examples (after scripts/build-fmu):
     .venv/bin/python scripts/run_fmpy.py                       # case study 1, law 4, 500 000 cycles
     .venv/bin/python scripts/run_fmpy.py --law 3 --cycles 100000 --delta-n 1000
+    .venv/bin/python scripts/run_fmpy.py --vehicle freight --speed-kmh 100 --cycles 100000
     .venv/bin/python scripts/run_fmpy.py --set vehicle.speed=22.2 --set vehicle.axleLoad=22500
+
+Speeds are in m/s on the FMU (vehicle.speed = km/h / 3.6); every speed set is printed with
+its km/h beside it.
 """
+import json
 import argparse
 import csv
 import os
@@ -30,6 +36,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def parse_args(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--fmu", default=os.path.join(ROOT, "fmu", "TrackSettlement.fmu"), help="the FMU (default: fmu/TrackSettlement.fmu)")
+    p.add_argument("--vehicle", metavar="PRESET", help="set every vehicle parameter from the FMU's resources/vehicles/PRESET.json (class91 or freight; default: the FMU's start values)")
+    p.add_argument("--speed-kmh", type=float, help="vehicle.speed in km/h (set on the FMU as m/s = km/h / 3.6)")
+    p.add_argument("--parameters-out", metavar="FILE", help="write every variable this script set, as read back from the FMU after initialisation, to this JSON file")
     p.add_argument("--law", type=int, help="settlement.law: 0 external, 1 Guerin, 2 Sato, 3 Frohling, 4/5 semi-analytical (default: the FMU's)")
     p.add_argument("--delta-n", type=float, default=5000.0, help="cyclesPerPassage, the load cycles applied per passage (default 5000)")
     p.add_argument("--cycles", type=float, default=500_000.0, help="total load cycles N to reach (default 500000)")
@@ -55,6 +64,12 @@ def run(args):
         fmu.setupExperiment(startTime=0.0)
         fmu.enterInitializationMode()
         settings = {"cyclesPerPassage": args.delta_n}
+        if args.vehicle:
+            settings.update(vehicle_preset(unzipdir, args.vehicle))
+        if args.speed_kmh is not None:
+            if any(s.partition("=")[0] == "vehicle.speed" for s in args.set):
+                sys.exit("run_fmpy: give --speed-kmh or --set vehicle.speed=M_PER_S, not both")
+            settings["vehicle.speed"] = args.speed_kmh / 3.6
         if args.law is not None:
             settings["settlement.law"] = args.law
         for s in args.set:
@@ -75,6 +90,13 @@ def run(args):
                 fmu.setBoolean([v.valueReference], [str(value).lower() in ("1", "true")])
         fmu.exitInitializationMode()
         vr = lambda name: var[name].valueReference  # noqa: E731
+        read_back = {name: get(fmu, var[name]) for name in settings}
+        if not args.quiet:
+            print(describe(read_back, args.vehicle))
+        if args.parameters_out:
+            os.makedirs(os.path.dirname(os.path.abspath(args.parameters_out)), exist_ok=True)
+            with open(args.parameters_out, "w") as f:
+                json.dump(read_back, f, indent=1, sort_keys=True)
         stats = [vr(k) for k in ("cycles", "settlementMean", "settlementMax", "settlementStd")]
         settle = [vr(f"sleeper[{i}].settlement") for i in range(1, n + 1)]
         passages = args.passages if args.passages is not None else int(round(args.cycles / args.delta_n))
@@ -104,6 +126,38 @@ def run(args):
         shutil.rmtree(unzipdir, ignore_errors=True)
     write_outputs(args, rows, sleeper_rows, n, law, start)
     return rows
+
+
+def vehicle_preset(unzipdir, preset):
+    """{FMU variable: value} of every vehicle parameter of `preset`, from the FMU itself."""
+    d = os.path.join(unzipdir, "resources", "vehicles")
+    path = os.path.join(d, f"{preset}.json")
+    if not os.path.isfile(path):
+        have = sorted(f[:-5] for f in os.listdir(d) if f.endswith(".json")) if os.path.isdir(d) else []
+        sys.exit(f"run_fmpy: --vehicle {preset}: the FMU has no resources/vehicles/{preset}.json (presets: {', '.join(have) or 'none'})")
+    with open(path) as f:
+        return json.load(f)
+
+
+def get(fmu, v):
+    """A variable's value through fmpy, by its type."""
+    if v.type == "Real":
+        return fmu.getReal([v.valueReference])[0]
+    if v.type == "Integer":
+        return fmu.getInteger([v.valueReference])[0]
+    return bool(fmu.getBoolean([v.valueReference])[0])
+
+
+def describe(values, preset):
+    """One line of what was set, vehicle.speed with its km/h beside it."""
+    shown = []
+    for name, value in values.items():
+        if name == "vehicle.speed":
+            shown.append(f"vehicle.speed = {value:.6g} m/s ({value * 3.6:.6g} km/h)")
+        elif not name.startswith("sleeper["):
+            shown.append(f"{name} = {value:.6g}" if isinstance(value, float) else f"{name} = {value}")
+    head = f"vehicle {preset} (every vehicle parameter from the FMU's resources/vehicles/{preset}.json); " if preset else ""
+    return head + "set: " + ", ".join(shown)
 
 
 LAWS = {0: "external", 1: "Guérin", 2: "Sato", 3: "Fröhling", 4: "semi-analytical (closed form)", 5: "semi-analytical (Eq. 8)"}
