@@ -133,6 +133,27 @@ fn documentation_lists_every_variable() {
         );
     }
     assert!(!html.contains("{{"), "all placeholders filled");
+    // The presets' table: every value of both presets, numbers as people write them.
+    for (name, preset) in tracksettle::fmi2::package::PRESETS {
+        let values = tracksettle::fmi2::package::preset_variables(&config.params, preset);
+        assert!(html.contains(&format!("<th>{name}</th>")), "{name}");
+        for (var, x) in values {
+            let cell = tracksettle::fmi2::xml::shown(x);
+            assert!(
+                html.contains(&format!("<td>{cell}")),
+                "{name} {var} = {cell}"
+            );
+        }
+    }
+    assert!(
+        html.contains("<td>55.5556 (200 km/h)</td>"),
+        "Class 91 speed"
+    );
+    assert!(html.contains("<td>22.2222 (80 km/h)</td>"), "freight speed");
+    for long in ["55.55555555555556", "0.7124999999999999"] {
+        assert!(!html.contains(long), "{long} shown unformatted");
+    }
+    assert!(!html.contains("max-width: 90em"), "the table is not cut");
 }
 
 /// Every field of the parameter structs is an FMU variable. When another module adds a field,

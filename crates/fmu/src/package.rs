@@ -9,6 +9,7 @@
 //! documentation/index.html             the variable table, generated
 //! ```
 
+use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::Path;
 
@@ -122,7 +123,11 @@ impl FmuConfig {
     }
 
     pub fn documentation(&self) -> String {
-        xml::documentation(&self.table(), &self.description)
+        let presets: Vec<(&str, BTreeMap<String, f64>)> = PRESETS
+            .iter()
+            .map(|&(name, p)| (name, preset_variables(&self.params, p)))
+            .collect();
+        xml::documentation(&self.table(), &self.description, &presets)
     }
 }
 
@@ -199,14 +204,17 @@ pub struct PackageFiles<'a> {
 /// Folder under `resources/` with the vehicle presets, one `<preset>.json` each.
 pub const PRESETS_DIR: &str = "vehicles";
 
+/// The vehicle presets an FMU ships (`resources/vehicles/<name>.json`) and documents.
+pub const PRESETS: [(&str, VehiclePreset); 2] = [
+    ("class91", VehiclePreset::Class91),
+    ("freight", VehiclePreset::Freight),
+];
+
 /// A vehicle preset of Table 4 as the FMU's own variables: every vehicle parameter
 /// (`vehicle.*`, `contact.*`) by name, with the preset's value. A master sets these to run
 /// that vehicle (the FMU's defaults are the vehicle it was packaged with), without knowing
 /// the physics behind them.
-pub fn preset_variables(
-    defaults: &ModelParams,
-    preset: VehiclePreset,
-) -> std::collections::BTreeMap<String, f64> {
+pub fn preset_variables(defaults: &ModelParams, preset: VehiclePreset) -> BTreeMap<String, f64> {
     let mut params = defaults.clone();
     params.vehicle = VehicleParams::preset(preset);
     let table = VarTable::new(&params);
@@ -231,10 +239,7 @@ pub fn package_fmu(
     let (track_name, track_bytes) = track_file;
     let mut extra = Vec::new();
     extra.push((format!("track/{track_name}"), track_bytes));
-    for (name, preset) in [
-        ("class91", VehiclePreset::Class91),
-        ("freight", VehiclePreset::Freight),
-    ] {
+    for (name, preset) in PRESETS {
         let json = serde_json::to_string_pretty(&preset_variables(&config.params, preset))
             .map_err(|e| Error::input(name, e.to_string()))?;
         extra.push((format!("{PRESETS_DIR}/{name}.json"), json.into_bytes()));

@@ -3,7 +3,7 @@
 //! The output is deterministic (no generation date), so the committed
 //! `modelDescription/modelDescription.xml` can be compared byte for byte.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 
 use super::vars::{Causality, Initial, Range, Value, VarTable, VarType, Variable};
@@ -41,6 +41,30 @@ pub fn real(x: f64) -> String {
         format!("{x}")
     } else {
         format!("{x:e}")
+    }
+}
+
+/// `x` for people to read (documentation/index.html): six significant digits, trailing
+/// zeros dropped (55.5556, 0.7125, 22500, 8.7e10, 2e-4 as 0.0002); modelDescription.xml keeps
+/// [`real`]'s exact round trip.
+pub fn shown(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let sci = format!("{x:.5e}");
+    let (mantissa, exp) = sci.split_once('e').unwrap_or((&sci, "0"));
+    let exp: i32 = exp.parse().unwrap_or(0);
+    let trim = |s: &str| -> String {
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s.to_string()
+        }
+    };
+    if (-4..6).contains(&exp) {
+        trim(&format!("{x:.*}", (5 - exp) as usize))
+    } else {
+        format!("{}e{exp}", trim(mantissa))
     }
 }
 
@@ -235,12 +259,47 @@ fn bound(ty: VarType, x: f64) -> String {
 }
 
 /// documentation/index.html: the template (fmu/documentation/index.html.in) with the
-/// variable table filled in.
-pub fn documentation(table: &VarTable, description: &str) -> String {
+/// variable table and the vehicle presets' table (`presets`: name, {variable: value}, as in
+/// the FMU's resources/vehicles/) filled in.
+pub fn documentation(
+    table: &VarTable,
+    description: &str,
+    presets: &[(&str, BTreeMap<String, f64>)],
+) -> String {
+    let mut preset_rows = String::from("<tr><th>variable</th><th>unit</th>");
+    for (name, _) in presets {
+        let _ = write!(preset_rows, "<th>{}</th>", escape(name));
+    }
+    preset_rows.push_str("<th>description</th></tr>\n");
+    let names: BTreeSet<&String> = presets.iter().flat_map(|(_, p)| p.keys()).collect();
+    for v in table.vars.iter().filter(|v| names.contains(&v.name)) {
+        let _ = write!(
+            preset_rows,
+            "<tr><td><code>{}</code></td><td>{}</td>",
+            escape(&v.name),
+            escape(v.unit.as_deref().unwrap_or(""))
+        );
+        for (_, p) in presets {
+            let value = p.get(&v.name).copied();
+            let cell = match value {
+                Some(x) if v.name == "vehicle.speed" => {
+                    format!("{} ({} km/h)", shown(x), shown(x * 3.6))
+                }
+                Some(x) => shown(x),
+                None => String::new(),
+            };
+            let _ = write!(preset_rows, "<td>{}</td>", escape(&cell));
+        }
+        let _ = writeln!(
+            preset_rows,
+            "<td class=\"d\">{}</td></tr>",
+            escape(&v.description)
+        );
+    }
     let mut rows = String::new();
     for v in &table.vars {
         let start = match v.start {
-            Some(Value::Real(x)) => real(x),
+            Some(Value::Real(x)) => shown(x),
             Some(Value::Integer(i)) => i.to_string(),
             Some(Value::Boolean(b)) => b.to_string(),
             None => String::new(),
@@ -252,7 +311,7 @@ pub fn documentation(table: &VarTable, description: &str) -> String {
         };
         let _ = writeln!(
             rows,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"d\">{}</td><td>{}</td></tr>",
             escape(&v.name),
             v.vr,
             v.ty.as_str(),
@@ -272,6 +331,7 @@ pub fn documentation(table: &VarTable, description: &str) -> String {
         .replace("{{N_SLEEPERS}}", &table.n_sleepers.to_string())
         .replace("{{N_VARIABLES}}", &table.vars.len().to_string())
         .replace("{{VARIABLES}}", &rows)
+        .replace("{{PRESETS}}", &preset_rows)
 }
 
 const TEMPLATE: &str = include_str!("../../../fmu/documentation/index.html.in");
@@ -284,6 +344,25 @@ mod tests {
     fn escapes_markup() {
         assert_eq!(escape("a<b>&\"c'"), "a&lt;b&gt;&amp;&quot;c&apos;");
         assert_eq!(escape("x\ny"), "x&#10;y");
+    }
+
+    #[test]
+    fn shown_numbers_are_short() {
+        for (x, want) in [
+            (55.55555555555556, "55.5556"),
+            (0.7124999999999999, "0.7125"),
+            (22500.0, "22500"),
+            (8.7e10, "8.7e10"),
+            (109.7e6, "1.097e8"),
+            (2e-4, "0.0002"),
+            (1e-9, "1e-9"),
+            (-3.25, "-3.25"),
+            (999999.9, "1e6"),
+            (1.0, "1"),
+            (0.0, "0"),
+        ] {
+            assert_eq!(shown(x), want, "{x}");
+        }
     }
 
     #[test]
