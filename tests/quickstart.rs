@@ -263,3 +263,70 @@ fn help_texts_name_no_issues_and_no_code() {
         "package's wording in native-run:\n{native}"
     );
 }
+
+/// README's table of the parameters that matter: every value, unit and name is the FMU's
+/// (the vehicle presets as resources/vehicles/ ships them, the others the start values),
+/// and every vehicle parameter is in it.
+#[test]
+fn readme_parameter_table_matches_the_fmu() {
+    use tracksettle::fmi2::package::{config_for, preset_variables, PRESETS};
+    use tracksettle::fmi2::vars::Value;
+
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let start = readme
+        .find("<!-- parameters: checked by tests/quickstart.rs -->")
+        .expect("the table's start marker");
+    let end = readme[start..]
+        .find("<!-- /parameters -->")
+        .expect("end marker")
+        + start;
+    let (config, _) = config_for("case1", "class91", 4, None).unwrap();
+    let table = config.table();
+    let presets: Vec<_> = PRESETS
+        .iter()
+        .map(|&(_, p)| preset_variables(&config.params, p))
+        .collect();
+    let number = |cell: &str| -> f64 {
+        let first = cell.split_whitespace().next().unwrap_or("");
+        first
+            .parse()
+            .unwrap_or_else(|_| panic!("not a number: {cell:?}"))
+    };
+    let mut rows = 0;
+    let mut seen = Vec::new();
+    for line in readme[start..end].lines().filter(|l| l.starts_with("| `")) {
+        let cells: Vec<&str> = line.trim_matches('|').split('|').map(str::trim).collect();
+        let name = cells[0].trim_matches('`');
+        let v = table
+            .by_name(name)
+            .unwrap_or_else(|| panic!("{name}: no such FMU variable"));
+        assert_eq!(cells[1], v.unit.as_deref().unwrap_or(""), "{name}: unit");
+        for (column, preset) in presets.iter().enumerate() {
+            let want = match preset.get(name) {
+                Some(x) => *x,
+                None => match v.start {
+                    Some(Value::Real(x)) => x,
+                    Some(Value::Integer(i)) => f64::from(i),
+                    _ => panic!("{name}: no numeric start value"),
+                },
+            };
+            let got = number(cells[2 + column]);
+            assert!(
+                (got - want).abs() <= 1e-5 * want.abs(),
+                "{name}, column {}: README {got}, FMU {want}",
+                PRESETS[column].0
+            );
+            if name == "vehicle.speed" {
+                let kmh = format!("({} km/h)", (want * 3.6).round());
+                assert!(cells[2 + column].contains(&kmh), "{name}: {kmh}");
+            }
+        }
+        seen.push(name.to_string());
+        rows += 1;
+    }
+    assert!(rows >= 12, "{rows} rows");
+    for var in presets[0].keys() {
+        assert!(seen.contains(var), "{var} missing from README's table");
+    }
+}
