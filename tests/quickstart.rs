@@ -330,3 +330,24 @@ fn readme_parameter_table_matches_the_fmu() {
         assert!(seen.contains(var), "{var} missing from README's table");
     }
 }
+
+/// Speeds are m/s wherever they are set: the km/h is said beside them.
+#[test]
+fn speeds_are_shown_with_their_km_per_h() {
+    let d = tmp("speed");
+    let out = ok(&[
+        "native-run",
+        "--passages",
+        "1",
+        "--set",
+        "vehicle.speed=100",
+        "-o",
+        d.join("n.csv").to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("vehicle.speed = 100 m/s (360 km/h)"), "{err}");
+    let out = ok(&["passage", "--vehicle", "freight"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("22.22 m/s (80 km/h)"), "{text}");
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -171,6 +171,15 @@ pub fn native_run(a: NativeRunArgs) -> Result<()> {
     for s in &a.set {
         let (var, value) = vars::parse_assignment(&table, s)?;
         vars::set(&table, &mut model, &var, value)?;
+        if var.name == "vehicle.speed" {
+            // Speeds are m/s: `vehicle.speed=100` is 360 km/h, said so.
+            let v = model.params().vehicle.speed;
+            eprintln!(
+                "tracksettle native-run: vehicle.speed = {} m/s ({} km/h)",
+                tracksettle::fmi2::xml::shown(v),
+                tracksettle::fmi2::xml::shown(v * 3.6)
+            );
+        }
     }
     if a.steps_per_passage == 0 {
         return Err(Error::invalid("--steps-per-passage", 0, "an integer >= 1"));

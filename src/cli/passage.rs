@@ -120,9 +120,10 @@ pub fn run(a: PassageArgs) -> Result<()> {
         }
     } else {
         outln!(out,
-            "# {:?} at {:.2} m/s on {} ({} sleepers): {} steps of {:.3e} s ({:.4} s), wall {:.1} ms",
+            "# {:?} at {:.2} m/s ({:.0} km/h) on {} ({} sleepers): {} steps of {:.3e} s ({:.4} s), wall {:.1} ms",
             preset,
             vehicle.speed,
+            vehicle.speed * 3.6,
             a.track,
             track.n_sleepers(),
             p.n_steps(),

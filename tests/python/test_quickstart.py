@@ -58,3 +58,9 @@ def test_unknown_vehicle_preset_names_the_presets(soft_stiff_fmu, tmp_path):
                        capture_output=True, text=True)
     assert r.returncode != 0
     assert "resources/vehicles/tgv.json" in r.stderr and "class91, freight" in r.stderr, r.stderr
+
+
+def test_a_speed_set_in_m_per_s_is_shown_in_km_per_h(soft_stiff_fmu, tmp_path):
+    stdout, got = run_fmpy(soft_stiff_fmu, tmp_path, "--set", "vehicle.speed=100")
+    assert got["vehicle.speed"] == 100.0
+    assert "vehicle.speed = 100 m/s (360 km/h)" in stdout, stdout
