@@ -29,7 +29,7 @@ pub enum Command {
     Figure5(figures::Figure5Args),
     /// Make a seeded trackbed-stiffness file (a track) from a sleeper count, a mean and an SD.
     Track(track::TrackArgs),
-    /// Build TrackSettlement.fmu for a track file.
+    /// Build TrackSettlement.fmu for a track file (--vehicle and --law give its parameters' start values).
     Package(package::PackageArgs),
     /// Run the FMU's co-simulation model natively (no FMU) and print settlements per passage as CSV.
     NativeRun(package::NativeRunArgs),
