@@ -19,7 +19,7 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::{Error, Result};
 
-pub use tracksettle_master::plots::PALETTE;
+pub use tracksettle_master::plots::{log_tick, tick, PALETTE};
 
 /// How a series is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -225,37 +225,6 @@ fn data_range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
     } else {
         let span = if hi > lo { hi - lo } else { lo.abs().max(1.0) };
         (lo - 0.04 * span, hi + 0.04 * span)
-    }
-}
-
-/// Tick label: compact, no trailing zeros, scientific outside 10⁻³…10⁵.
-pub fn tick(v: f64) -> String {
-    if v == 0.0 {
-        return "0".into();
-    }
-    let a = v.abs();
-    if !(1e-3..1e5).contains(&a) {
-        let s = format!("{v:.1e}");
-        return s.replace(".0e", "e");
-    }
-    let s = format!("{v:.4}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    s.to_string()
-}
-
-/// Tick label on a log axis: only at 1, 2 and 5 times a power of ten (others blank).
-pub fn log_tick(v: f64) -> String {
-    if v.is_nan() || v <= 0.0 {
-        return String::new();
-    }
-    let m = v / 10f64.powf(v.log10().floor());
-    if [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .any(|k| (m - k).abs() < 1e-6 * k)
-    {
-        tick(v)
-    } else {
-        String::new()
     }
 }
 

@@ -959,3 +959,108 @@ fn sigint_stops_a_study_and_removes_every_unpacked_fmu() {
     );
     let _ = std::fs::remove_dir_all(&d);
 }
+
+fn summary_json(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn a_track_failure_says_in_plain_words_what_happened_and_keeps_the_last_state() {
+    let d = tmp("trackfail");
+    let fmu = small_fmu(&d);
+    // σu just above the threshold stress: sleeper 3 (the stiffest, the most loaded) fails
+    // within a few dozen passages.
+    let cfg = write(
+        &d,
+        "fail.toml",
+        br#"name = "failing"
+cycles = 100000
+[vehicle]
+preset = "class91"
+[law]
+name = "semi-analytical"
+[law.semi]
+sigmaU = 1.4e5
+sigmaT0 = 9e4
+[schedule]
+kind = "adaptive"
+[output]
+saveAt = [50000]
+"#,
+    );
+    let out_dir = d.join("out");
+    let o = out_dir.display().to_string();
+    let stdout = succeeds(&["run", &cfg, "--fmu", &fmu, "--out", &o, "--quiet"]);
+    let line = stdout
+        .lines()
+        .find(|l| l.starts_with("the run ended early: "))
+        .unwrap_or_else(|| panic!("no failure line in:\n{stdout}"));
+    for part in ["sleeper 3", "semi-analytical", "σu", "Try:", "feedbackMode"] {
+        assert!(line.contains(part), "{part:?} missing in: {line}");
+    }
+    for fmi in ["fmi2", "Real(", "fmi2SetFMUstate"] {
+        assert!(!line.contains(fmi), "{fmi:?} in the plain message: {line}");
+    }
+    let j = summary_json(&out_dir);
+    assert_eq!(j["failedSleepers"], serde_json::json!([3]));
+    assert!(j["failureDetail"].as_str().unwrap().contains("fmi2Discard"));
+    // sleepers.csv: every sleeper at the last good N (no save point was reached).
+    let n = j["cycles"].as_f64().unwrap();
+    assert!(n > 0.0 && n < 50000.0, "{n}");
+    let csv = std::fs::read_to_string(out_dir.join("sleepers.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 4, "{csv}");
+    for (r, i) in rows.iter().zip(1..) {
+        assert!(r.starts_with(&format!("{n},{i},")), "{r}");
+    }
+    // The plots were drawn, and the settlement plot marks the failed sleeper.
+    let svg = std::fs::read_to_string(out_dir.join("settlement.svg")).unwrap();
+    assert!(svg.contains("failed: sleeper 3"), "no failure mark");
+}
+
+#[test]
+fn a_law_outside_its_validity_range_is_said_once_and_kept_in_the_summary() {
+    let d = tmp("range");
+    // 150 and 140 MN/m and 50 MN/m lie outside Fröhling's 60–132 MN/m.
+    let track = write(
+        &d,
+        "range.csv",
+        b"sleeper,stiffness\n1,1.5e8\n2,1.4e8\n3,1.1e8\n4,5e7\n",
+    );
+    let fmu = d.join("range.fmu").display().to_string();
+    succeeds(&["package", "--track", &track, "-o", &fmu]);
+    let cfg = write(
+        &d,
+        "range.toml",
+        br#"cycles = 3000
+[vehicle]
+preset = "class91"
+[law]
+name = "frohling"
+[schedule]
+kind = "fixed"
+deltaN = 500
+"#,
+    );
+    let out_dir = d.join("out");
+    let o = out_dir.display().to_string();
+    let out = bin()
+        .args(["run", &cfg, "--fmu", &fmu, "--out", &o, "--quiet"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let all = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Six steps, each with the warning: said once.
+    assert_eq!(all.matches("validity range").count(), 1, "{all}");
+    let j = summary_json(&out_dir);
+    assert_eq!(j["complete"], true);
+    assert_eq!(j["warnings"].as_array().unwrap().len(), 1, "{j}");
+    assert_eq!(j["outOfRangeSleepers"], serde_json::json!([1, 2, 4]));
+    // The plots mark the points outside the range.
+    let svg = std::fs::read_to_string(out_dir.join("settlement-stiffness.svg")).unwrap();
+    assert!(svg.contains("range (3 of the sleepers)"), "no mark");
+}

@@ -329,3 +329,69 @@ fn resume_refuses_a_corrupted_padded_or_truncated_checkpoint() {
             .complete
     );
 }
+
+#[test]
+fn a_discarded_passage_ends_the_run_with_every_sleeper_at_the_last_good_n() {
+    let dir = tmpdir("discard");
+    // Save points at 1000 and 20000: the failure at 5000 falls between them.
+    let cfg = config("kind = \"fixed\"\ndeltaN = 1000", 30_000, "");
+    let mut m = MockStepper::example(6);
+    m.law_fails = Some((5000.0, 2));
+    let s = run_loop(&mut m, &cfg, &meta(), &opts(&dir)).unwrap();
+    assert!(!s.complete);
+    assert_eq!(s.cycles, 5000.0);
+    assert_eq!(s.failed_sleepers, vec![2]);
+    // In plain words: which sleeper, which law, what to try; the FMU's words kept apart.
+    let f = s.failure.as_deref().unwrap();
+    for part in [
+        "track failure after N = 5000",
+        "Sato",
+        "sleeper 2",
+        "Try:",
+        "feedbackMode",
+    ] {
+        assert!(f.contains(part), "{part:?} missing in: {f}");
+    }
+    assert!(
+        !f.contains("fmi2"),
+        "no FMI words in the plain message: {f}"
+    );
+    assert!(s.failure_detail.as_deref().unwrap().contains("fmi2Discard"));
+    // Every sleeper at the last good N, after the save point before it.
+    let sl = read_sleepers(&dir.join("sleepers.csv")).unwrap();
+    let at: Vec<_> = sl.iter().filter(|r| r.n == 5000.0).collect();
+    assert_eq!(at.len(), 6, "{sl:?}");
+    assert_eq!(sl.iter().filter(|r| r.n == 1000.0).count(), 6);
+    for (r, i) in at.iter().zip(0..) {
+        assert_eq!(r.sleeper, i + 1);
+        assert!((r.settlement - m.exact(i, 5000.0)).abs() < 0.05 * m.exact(i, 5000.0));
+    }
+    // summary.json says the same, and names the sleeper.
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(j["failedSleepers"], serde_json::json!([2]));
+    assert_eq!(j["complete"], false);
+}
+
+#[test]
+fn summary_json_has_unit_suffixed_keys_and_the_warnings_once() {
+    let dir = tmpdir("units");
+    let cfg = config("kind = \"fixed\"\ndeltaN = 1000", 20_000, "");
+    let mut m = MockStepper::example(4);
+    m.warnings = vec!["fmi2DoStep: 2 sleeper(s) lie outside the validity range of settlement law Sato (see sleeper[i].outOfRange): sleeper[1], sleeper[4]".into()];
+    let s = run_loop(&mut m, &cfg, &meta(), &opts(&dir)).unwrap();
+    assert!(s.complete && s.failure.is_none());
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    for (old, new) in [
+        ("settlementMean", "settlementMean_m"),
+        ("settlementMax", "settlementMax_m"),
+        ("settlementStd", "settlementStd_m"),
+        ("forcePeakMax", "forcePeakMax_N"),
+    ] {
+        assert!(j[new].as_f64().unwrap() > 0.0, "{new}");
+        assert_eq!(j[old], j[new], "{old} and {new}");
+    }
+    assert_eq!(j["warnings"].as_array().unwrap().len(), 1);
+    assert_eq!(j["outOfRangeSleepers"], serde_json::json!([1, 4]));
+}

@@ -157,6 +157,19 @@ pub fn run(a: RunArgs) -> tracksettle::Result<()> {
     if let Some(f) = &s.failure {
         println!("the run ended early: {f}");
     }
+    if !s.warnings.is_empty() {
+        // Each said once on stderr as it first came; not repeated here.
+        println!(
+            "{} warning(s) from the FMU, in summary.json (\"warnings\"{})",
+            s.warnings.len(),
+            if s.out_of_range_sleepers.is_empty() {
+                String::new()
+            } else {
+                "; sleepers outside the law's range: \"outOfRangeSleepers\", marked on the plots"
+                    .to_string()
+            }
+        );
+    }
     println!("results in {}", out_dir.display());
     Ok(())
 }

@@ -511,13 +511,24 @@ impl FmuStepper {
         let n = self.info.n_sleepers;
         let (mut full_a, mut kept_a) = (vec![0.0; n], vec![0.0; n]);
         let (mut full_b, mut kept_b) = (vec![0.0; n], vec![0.0; n]);
-        self.pair_split(1000.0, 500.0, &mut full_a)?;
-        self.settlement(&mut kept_a)?;
-        self.restore(3)?;
-        passage_pair_twice(self, 1000.0, 500.0, &mut full_b)?;
-        self.settlement(&mut kept_b)?;
+        let tried = self
+            .pair_split(1000.0, 500.0, &mut full_a)
+            .and_then(|_| self.settlement(&mut kept_a))
+            .and_then(|()| self.restore(3))
+            .and_then(|()| passage_pair_twice(self, 1000.0, 500.0, &mut full_b))
+            .and_then(|_| self.settlement(&mut kept_b));
         self.restore(3)?;
         self.passages_run = run_before;
+        if let Err(e) = tried {
+            if !matches!(e, Error::Settlement(_)) {
+                return Err(e);
+            }
+            // The track fails within the check's 1000 cycles: whole passages (always exact);
+            // the run itself meets the failure and reports it.
+            logger::take(&self.name);
+            self.split_ok = Some(false);
+            return Ok(false);
+        }
         let same = |a: &[f64], b: &[f64]| {
             a.iter()
                 .zip(b)
@@ -546,6 +557,9 @@ impl FmuStepper {
 impl Stepper for FmuStepper {
     fn n_sleepers(&self) -> usize {
         self.info.n_sleepers
+    }
+    fn warnings(&self) -> Vec<String> {
+        logger::warnings(&self.name)
     }
     fn stiffness(&mut self) -> Result<Vec<f64>> {
         let vrs = self.vr_stiffness.clone();

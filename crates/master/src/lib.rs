@@ -14,6 +14,7 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub mod config;
+pub mod failure;
 pub mod mock;
 pub mod schedule;
 pub mod stepper;

@@ -2,8 +2,10 @@
 //! facade with the instance name as target; this logger keeps the last messages of every
 //! instance so a failed FMI call can be reported with the FMU's own explanation (which
 //! names the variable and the allowed range, CONTRACT.md "Behaviour on bad input").
-//! Warnings are also echoed to stderr; errors are not (every failed call reports them in its
-//! own error, and the CLI prints that as its one error line).
+//! Warnings are also echoed to stderr, each kind once per instance (the FMU repeats a
+//! warning at every step it holds, e.g. a law outside its validity range); [`warnings`]
+//! gives the latest text of each kind, for summary.json. Errors are not echoed (every failed
+//! call reports them in its own error, and the CLI prints that as its one error line).
 
 use std::collections::{HashMap, VecDeque};
 use std::sync::{Mutex, OnceLock};
@@ -12,6 +14,20 @@ const KEEP: usize = 32;
 
 struct Capture {
     messages: Mutex<HashMap<String, VecDeque<(log::Level, String)>>>,
+    /// Per instance: (kind, latest text) of every warning it logged, in order of first
+    /// appearance.
+    warned: Mutex<HashMap<String, Vec<(String, String)>>>,
+}
+
+/// What makes two warnings the same warning: the text before its first `[` (where the FMU's
+/// lists of sleepers begin) with the digits left out (counts, cycles, times).
+pub fn warning_kind(text: &str) -> String {
+    text.split('[')
+        .next()
+        .unwrap_or(text)
+        .chars()
+        .filter(|c| !c.is_ascii_digit())
+        .collect()
 }
 
 static CAPTURE: OnceLock<&'static Capture> = OnceLock::new();
@@ -29,7 +45,20 @@ impl log::Log for Capture {
         let target = record.target().to_string();
         let text = record.args().to_string();
         if record.level() == log::Level::Warn {
-            eprintln!("FMU {target}: {}: {text}", record.level());
+            if let Ok(mut w) = self.warned.lock() {
+                let kinds = w.entry(target.clone()).or_default();
+                let kind = warning_kind(&text);
+                match kinds.iter_mut().find(|(k, _)| *k == kind) {
+                    Some((_, latest)) => latest.clone_from(&text),
+                    None => {
+                        eprintln!(
+                            "FMU {target}: {}: {text} (said once; the latest is in summary.json)",
+                            record.level()
+                        );
+                        kinds.push((kind, text.clone()));
+                    }
+                }
+            }
         }
         if let Ok(mut m) = self.messages.lock() {
             let q = m.entry(target).or_default();
@@ -47,6 +76,7 @@ pub fn install() {
     CAPTURE.get_or_init(|| {
         let c: &'static Capture = Box::leak(Box::new(Capture {
             messages: Mutex::new(HashMap::new()),
+            warned: Mutex::new(HashMap::new()),
         }));
         if log::set_logger(c).is_ok() {
             log::set_max_level(log::LevelFilter::Info);
@@ -77,11 +107,42 @@ pub fn take(instance: &str) -> Vec<String> {
     v.into_iter().skip(k).map(|(_, s)| s).collect()
 }
 
+/// The latest text of each kind of warning an instance logged ([`warning_kind`]).
+pub fn warnings(instance: &str) -> Vec<String> {
+    CAPTURE
+        .get()
+        .and_then(|c| c.warned.lock().ok())
+        .and_then(|w| {
+            w.get(instance)
+                .map(|v| v.iter().map(|(_, t)| t.clone()).collect())
+        })
+        .unwrap_or_default()
+}
+
 /// Forget an instance (when it is dropped).
 pub fn forget(instance: &str) {
     if let Some(c) = CAPTURE.get() {
         if let Ok(mut m) = c.messages.lock() {
             m.remove(instance);
         }
+        if let Ok(mut w) = c.warned.lock() {
+            w.remove(instance);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::warning_kind;
+
+    #[test]
+    fn a_repeated_warning_with_other_counts_and_sleepers_is_one_kind() {
+        let a = "fmi2DoStep: 86 sleeper(s) lie outside the validity range of settlement law Fröhling (see sleeper[i].outOfRange): sleeper[1], sleeper[2]";
+        let b = "fmi2DoStep: 9 sleeper(s) lie outside the validity range of settlement law Fröhling (see sleeper[i].outOfRange): sleeper[7]";
+        assert_eq!(warning_kind(a), warning_kind(b));
+        assert_ne!(
+            warning_kind(a),
+            warning_kind("fmi2DoStep: the rail is rough")
+        );
     }
 }

@@ -40,6 +40,11 @@ pub struct MockStepper {
     /// When set, `passage` fails once this many passages have been run (tests of
     /// interrupted runs).
     pub fail_after: Option<u64>,
+    /// When set to (N, i), a passage that starts at N or later is discarded as the FMU
+    /// discards one whose law failed at sleeper i (1-based), in the FMU's words.
+    pub law_fails: Option<(f64, usize)>,
+    /// What [`Stepper::warnings`] reports.
+    pub warnings: Vec<String>,
 }
 
 impl MockStepper {
@@ -59,6 +64,8 @@ impl MockStepper {
             slots: [None, None],
             passages_run: 0,
             fail_after: None,
+            law_fails: None,
+            warnings: Vec::new(),
         }
     }
 
@@ -89,6 +96,9 @@ impl Stepper for MockStepper {
     fn n_sleepers(&self) -> usize {
         self.rate.len()
     }
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
+    }
     fn stiffness(&mut self) -> Result<Vec<f64>> {
         // Softer where the rate is higher, as in the paper's Figure 8 e, f.
         Ok(self.rate.iter().map(|r| 110e6 * 1e-8 / r).collect())
@@ -109,6 +119,16 @@ impl Stepper for MockStepper {
             }
         }
         let n = self.state.cycles;
+        if let Some((at, i)) = self.law_fails {
+            if n >= at {
+                self.passages_run += 1;
+                return Err(Error::Settlement(format!(
+                    "fmi2DoStep returned fmi2Discard: fmi2DoStep: settlement law failed at 1 sleeper(s) at the end of passage {} (cycles {}): sleeper[{i}]: the law reports failure. The step stopped at t = 1; restore a state saved before the step with fmi2SetFMUstate and continue with a smaller cyclesPerPassage",
+                    self.state.passages + 1,
+                    n + delta_n
+                )));
+            }
+        }
         let dg = self.g_integral(n + delta_n) - self.g_integral(n);
         for i in 0..self.rate.len() {
             let f = self.factor(i);

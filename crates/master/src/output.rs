@@ -7,8 +7,11 @@
 //!   (empty when the FMU does not report one), the step's error measure.
 //! * `sleepers.csv`: every sleeper at every save point: stiffness, settlement, force peak,
 //!   deflection peak.
-//! * `summary.json`: final figures, the configuration, the FMU's GUID, wall time;
-//!   `"complete": false` until the run has reached its cycles.
+//! * `summary.json`: final figures (also under unit-suffixed keys: `settlementMean_m`, …),
+//!   the configuration, the FMU's GUID, wall time; `"complete": false` until the run has
+//!   reached its cycles; a track failure in plain words (`failure`, `failedSleepers`,
+//!   `failureDetail`: the FMU's words) and the model's warnings, each once (`warnings`,
+//!   `outOfRangeSleepers`).
 //! * `checkpoint.bin`: the serialized FMU state with the schedule's state and the rows so
 //!   far, for `tracksettle run --resume`. Framed so that any damage is refused, not
 //!   resumed from (the FMU state inside has its own checksum; the rest had none):
@@ -248,8 +251,33 @@ pub struct Summary {
     pub force_peak_max: f64,
     pub wheel_force_peak: Option<f64>,
     pub wall_time_seconds: f64,
-    /// Why the run stopped early, when a settlement law failed (σ ≥ σu: trackbed failure).
+    /// Why the run stopped early (a track failure), in plain words: which sleeper, which
+    /// law, why, what to try (crate::failure).
     pub failure: Option<String>,
+    /// The FMU's own words for the failure (or the master's check that stopped the run).
+    #[serde(default)]
+    pub failure_detail: Option<String>,
+    /// The sleepers (1-based) that failed; their state at the last good N is the last save
+    /// point of sleepers.csv.
+    #[serde(default)]
+    pub failed_sleepers: Vec<usize>,
+    /// The model's warnings, each said once: the latest text of each kind.
+    #[serde(default)]
+    pub warnings: Vec<String>,
+    /// The sleepers (1-based) the warnings name as outside the law's validity range.
+    #[serde(default)]
+    pub out_of_range_sleepers: Vec<usize>,
+    /// The settlements and forces above again, with their units in the keys (as history.csv).
+    #[serde(default, rename = "settlementMean_m")]
+    pub settlement_mean_m: f64,
+    #[serde(default, rename = "settlementMax_m")]
+    pub settlement_max_m: f64,
+    #[serde(default, rename = "settlementStd_m")]
+    pub settlement_std_m: f64,
+    #[serde(default, rename = "forcePeakMax_N")]
+    pub force_peak_max_n: f64,
+    #[serde(default, rename = "wheelForcePeak_N")]
+    pub wheel_force_peak_n: Option<f64>,
     pub fmu: FmuMeta,
     pub config: crate::Config,
 }

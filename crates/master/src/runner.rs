@@ -10,6 +10,7 @@ use std::time::{Duration, Instant};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::config::Config;
+use crate::failure::{self, Failure};
 use crate::output::{
     Checkpoint, FmuMeta, HistoryRow, OutDir, SleeperRow, Summary, CHECKPOINT_VERSION,
 };
@@ -69,7 +70,8 @@ struct Loop<'a> {
     history: Vec<HistoryRow>,
     sleepers: Vec<SleeperRow>,
     last: Option<Snapshot>,
-    failure: Option<String>,
+    failure: Option<Failure>,
+    warnings: Vec<String>,
 }
 
 impl Loop<'_> {
@@ -79,6 +81,23 @@ impl Loop<'_> {
 
     fn summary(&self, complete: bool) -> Summary {
         let s = self.last.as_ref();
+        let mean = s.map(|s| s.mean).unwrap_or(0.0);
+        let max = s.map(|s| s.max).unwrap_or(0.0);
+        let std = s.map(|s| s.std).unwrap_or(0.0);
+        let force = s.map(|s| s.force_peak_max()).unwrap_or(0.0);
+        let wheel = s.and_then(|s| s.wheel_force_peak);
+        let mut out_of_range = Vec::new();
+        for w in self
+            .warnings
+            .iter()
+            .filter(|w| w.contains("validity range"))
+        {
+            for i in failure::sleepers_named(w) {
+                if !out_of_range.contains(&i) {
+                    out_of_range.push(i);
+                }
+            }
+        }
         Summary {
             name: self.cfg.label(),
             complete,
@@ -89,16 +108,46 @@ impl Loop<'_> {
             steps: self.steps,
             rejected_steps: self.rejected,
             forced_steps: self.forced,
-            settlement_mean: s.map(|s| s.mean).unwrap_or(0.0),
-            settlement_max: s.map(|s| s.max).unwrap_or(0.0),
-            settlement_std: s.map(|s| s.std).unwrap_or(0.0),
-            force_peak_max: s.map(|s| s.force_peak_max()).unwrap_or(0.0),
-            wheel_force_peak: s.and_then(|s| s.wheel_force_peak),
+            settlement_mean: mean,
+            settlement_max: max,
+            settlement_std: std,
+            force_peak_max: force,
+            wheel_force_peak: wheel,
             wall_time_seconds: self.wall(),
-            failure: self.failure.clone(),
+            failure: self.failure.as_ref().map(|f| f.message.clone()),
+            failure_detail: self.failure.as_ref().map(|f| f.detail.clone()),
+            failed_sleepers: self
+                .failure
+                .as_ref()
+                .map(|f| f.sleepers.clone())
+                .unwrap_or_default(),
+            warnings: self.warnings.clone(),
+            out_of_range_sleepers: out_of_range,
+            settlement_mean_m: mean,
+            settlement_max_m: max,
+            settlement_std_m: std,
+            force_peak_max_n: force,
+            wheel_force_peak_n: wheel,
             fmu: self.meta.clone(),
             config: self.cfg.clone(),
         }
+    }
+
+    /// The run ends at a track failure: every sleeper at the last good N goes to
+    /// sleepers.csv (unless that N is a save point already written), and the files.
+    fn fail(&mut self, f: Failure, snap: Option<Snapshot>, pb: &ProgressBar) -> Result<Summary> {
+        if let Some(snap) = snap {
+            self.last = Some(snap);
+        }
+        let saved = self.sleepers.last().is_some_and(|r| r.n == self.n);
+        if let (false, Some(snap)) = (saved, self.last.take()) {
+            self.save_sleepers(&snap);
+            self.last = Some(snap);
+        }
+        self.failure = Some(f);
+        self.flush(false)?;
+        pb.abandon_with_message("track failure");
+        Ok(self.summary(false))
     }
 
     fn checkpoint<S: Stepper>(&self, s: &mut S) -> Result<()> {
@@ -215,6 +264,7 @@ pub fn run_loop<S: Stepper>(
         sleepers: Vec::new(),
         last: None,
         failure: None,
+        warnings: Vec::new(),
     };
     if opts.resume {
         let c = opts.out.read_checkpoint()?;
@@ -310,10 +360,9 @@ impl Loop<'_> {
                     // The FMU discarded the passage (a law reached σ ≥ σu, or a wheel was out
                     // of contact for long): a smaller ΔN does not change that passage's
                     // response, so the run ends here, keeping what it has.
-                    lp.failure = Some(format!("track failure after N = {}: {m}", lp.n));
-                    lp.flush(false)?;
-                    pb.abandon_with_message("track failure");
-                    return Ok(lp.summary(false));
+                    lp.warnings = stepper.warnings();
+                    let f = failure::discarded(cfg, lp.n, &m);
+                    return lp.fail(f, None, pb);
                 }
                 Err(e) => return Err(e),
             };
@@ -340,23 +389,14 @@ impl Loop<'_> {
             }
             let row = lp.row(&snap, rep.delta_n, rep.error);
             lp.history.push(row);
+            lp.warnings = stepper.warnings();
             if snap.max > cfg.settlement_limit() {
                 let worst = snap.settlement.iter().enumerate().fold(
                     (0, f64::NEG_INFINITY),
                     |a, (i, &v)| if v > a.1 { (i, v) } else { a },
                 );
-                lp.failure = Some(format!(
-                    "track failure at N = {}: sleeper[{}] settled {:.4} m, beyond maxSettlement = {} m (run-away dynamic-load feedback)",
-                    lp.n,
-                    worst.0 + 1,
-                    worst.1,
-                    cfg.settlement_limit()
-                ));
-                lp.save_sleepers(&snap);
-                lp.last = Some(snap);
-                lp.flush(false)?;
-                pb.abandon_with_message("track failure");
-                return Ok(lp.summary(false));
+                let f = failure::run_away(cfg, lp.n, worst.0 + 1, worst.1);
+                return lp.fail(f, Some(snap), pb);
             }
             let at_save = lp.n == next_save;
             if at_save {

@@ -170,5 +170,11 @@ pub fn run(cfg: &Config, fmu: &Path, opts: &RunOptions) -> Result<Summary> {
 pub fn figures(dir: &Path, label: &str) -> Result<()> {
     let h = crate::output::read_history(&dir.join("history.csv"))?;
     let s = crate::output::read_sleepers(&dir.join("sleepers.csv"))?;
-    plots::run_figures(dir, label, &h, &s)
+    // The failure and the out-of-range sleepers, if summary.json says (none otherwise).
+    let marks = std::fs::read_to_string(dir.join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<Summary>(&t).ok())
+        .map(|s| plots::RunMarks::from_summary(&s))
+        .unwrap_or_default();
+    plots::run_figures(dir, label, &h, &s, &marks)
 }

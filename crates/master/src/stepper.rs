@@ -55,6 +55,11 @@ pub trait Stepper {
     fn serialize(&mut self) -> Result<Vec<u8>>;
     /// Continue from a state produced by [`Stepper::serialize`].
     fn deserialize(&mut self, bytes: &[u8]) -> Result<()>;
+    /// The model's warnings so far, the latest text of each kind (e.g. a law used outside
+    /// its validity range). Default: none.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
 
     /// One passage seen two ways: write into `out_full` the settlement the passage gives
     /// with ΔN = `full`, and leave the stepper as after the passage with ΔN = `kept`.

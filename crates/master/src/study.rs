@@ -279,7 +279,7 @@ fn figures(out: &Path, case: &str, runs: &[StudyRun]) -> Result<()> {
         _ => "Fig. 9 / 12",
     };
     for preset in [VehiclePreset::Class91, VehiclePreset::Freight] {
-        let lines: Vec<(String, Vec<HistoryRow>)> = runs
+        let lines: Vec<(String, Vec<HistoryRow>, bool)> = runs
             .iter()
             .filter(|r| r.config.vehicle.preset == preset)
             .map(|r| {
@@ -288,7 +288,7 @@ fn figures(out: &Path, case: &str, runs: &[StudyRun]) -> Result<()> {
                 } else {
                     r.config.label()
                 };
-                (name, r.history.clone())
+                (name, r.history.clone(), r.summary.failure.is_some())
             })
             .collect();
         if lines.is_empty() {
