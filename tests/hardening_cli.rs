@@ -1054,7 +1054,7 @@ deltaN = 500
         String::from_utf8_lossy(&out.stdout),
         String::from_utf8_lossy(&out.stderr)
     );
-    // Six steps, each with the warning: said once.
+    // Said once in all the output: on stderr when it came, not again in the final lines.
     assert_eq!(all.matches("validity range").count(), 1, "{all}");
     let j = summary_json(&out_dir);
     assert_eq!(j["complete"], true);

@@ -32,6 +32,29 @@ pub fn warning_kind(text: &str) -> String {
 
 static CAPTURE: OnceLock<&'static Capture> = OnceLock::new();
 
+impl Capture {
+    /// Keep `text` as the latest warning of its kind for `instance`; whether it is the
+    /// first of its kind (to be echoed).
+    fn first_of_its_kind(&self, instance: &str, text: &str) -> bool {
+        let Ok(mut w) = self.warned.lock() else {
+            return true;
+        };
+        let kinds = w.entry(instance.to_string()).or_default();
+        let kind = warning_kind(text);
+        match kinds.iter_mut().find(|(k, _)| *k == kind) {
+            Some((_, latest)) => {
+                latest.clear();
+                latest.push_str(text);
+                false
+            }
+            None => {
+                kinds.push((kind, text.to_string()));
+                true
+            }
+        }
+    }
+}
+
 impl log::Log for Capture {
     fn enabled(&self, _m: &log::Metadata) -> bool {
         true
@@ -44,21 +67,11 @@ impl log::Log for Capture {
         }
         let target = record.target().to_string();
         let text = record.args().to_string();
-        if record.level() == log::Level::Warn {
-            if let Ok(mut w) = self.warned.lock() {
-                let kinds = w.entry(target.clone()).or_default();
-                let kind = warning_kind(&text);
-                match kinds.iter_mut().find(|(k, _)| *k == kind) {
-                    Some((_, latest)) => latest.clone_from(&text),
-                    None => {
-                        eprintln!(
-                            "FMU {target}: {}: {text} (said once; the latest is in summary.json)",
-                            record.level()
-                        );
-                        kinds.push((kind, text.clone()));
-                    }
-                }
-            }
+        if record.level() == log::Level::Warn && self.first_of_its_kind(&target, &text) {
+            eprintln!(
+                "FMU {target}: {}: {text} (said once; the latest is in summary.json)",
+                record.level()
+            );
         }
         if let Ok(mut m) = self.messages.lock() {
             let q = m.entry(target).or_default();
@@ -133,7 +146,28 @@ pub fn forget(instance: &str) {
 
 #[cfg(test)]
 mod tests {
-    use super::warning_kind;
+    use super::*;
+
+    #[test]
+    fn a_warning_is_echoed_once_per_kind_and_the_latest_is_kept() {
+        let c = Capture {
+            messages: Mutex::new(HashMap::new()),
+            warned: Mutex::new(HashMap::new()),
+        };
+        let w = |n: usize, s: &str| {
+            format!("fmi2DoStep: {n} sleeper(s) lie outside the validity range of settlement law Fröhling (see sleeper[i].outOfRange): {s}")
+        };
+        assert!(c.first_of_its_kind("a", &w(1, "sleeper[1]")));
+        assert!(!c.first_of_its_kind("a", &w(2, "sleeper[1], sleeper[5]")));
+        assert!(c.first_of_its_kind("a", "fmi2DoStep: another warning"));
+        assert!(
+            c.first_of_its_kind("b", &w(1, "sleeper[1]")),
+            "per instance"
+        );
+        let kept = &c.warned.lock().unwrap()["a"];
+        assert_eq!(kept.len(), 2);
+        assert_eq!(kept[0].1, w(2, "sleeper[1], sleeper[5]"));
+    }
 
     #[test]
     fn a_repeated_warning_with_other_counts_and_sleepers_is_one_kind() {

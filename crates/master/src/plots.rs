@@ -554,7 +554,7 @@ mod tests {
         assert_eq!(tick(0.30000000000000004), "0.3");
         assert_eq!(tick(0.7999999999999999), "0.8");
         assert_eq!(tick(2.0), "2");
-        assert_eq!(tick(3e-4), "3.0e-4".replace(".0e", "e"));
+        assert_eq!(tick(3e-4), "3e-4");
         assert_eq!(tick(5.551115123125783e-17), "0");
         assert_eq!(tick(250000.0), "2.5e5");
         assert_eq!(int_tick(3.0000000000000004), "3");
