@@ -395,3 +395,29 @@ fn summary_json_has_unit_suffixed_keys_and_the_warnings_once() {
     assert_eq!(j["warnings"].as_array().unwrap().len(), 1);
     assert_eq!(j["outOfRangeSleepers"], serde_json::json!([1, 4]));
 }
+
+#[test]
+fn comparison_md_keeps_a_failure_whole_and_explains_its_columns() {
+    let dir = tmpdir("comparison");
+    let cfg = config("kind = \"fixed\"\ndeltaN = 1000", 30_000, "");
+    let mut m = MockStepper::example(6);
+    m.law_fails = Some((5000.0, 2));
+    let summary = run_loop(&mut m, &cfg, &meta(), &opts(&dir)).unwrap();
+    let failure = summary.failure.clone().unwrap();
+    assert!(failure.chars().count() > 160, "a message the old table cut");
+    let run = tracksettle::master::study::StudyRun {
+        config: cfg,
+        dir: dir.clone(),
+        history: read_history(&dir.join("history.csv")).unwrap(),
+        summary,
+    };
+    let md = tracksettle::master::study::comparison("checks", &[run], &[], 1.0, 1);
+    let row = md.lines().find(|l| l.starts_with("| Class 91 |")).unwrap();
+    assert!(
+        row.ends_with("| track failure after N = 5000 at sleeper 2 (note 1) |"),
+        "{row}"
+    );
+    assert!(md.contains(&format!("1. {failure}")), "{md}");
+    assert!(md.contains("(run): passages simulated in all"), "{md}");
+    assert!(md.contains("steps: accepted ΔN steps"), "{md}");
+}

@@ -214,6 +214,57 @@ fn mm(x: f64) -> String {
     }
 }
 
+/// The progress bar's time to go, from a smoothed rate of load cycles per second: ΔN grows
+/// by orders of magnitude in a run, so the rate of the last few steps (indicatif's estimate)
+/// makes the ETA jump from minutes to seconds and back. The rate is averaged over about
+/// [`Eta::TAU`] of wall time, in intervals of at least [`Eta::MIN_DT`].
+#[derive(Debug, Clone)]
+pub struct Eta {
+    rate: Option<f64>,
+    t: f64,
+    n: f64,
+}
+
+impl Eta {
+    /// Averaging time [s].
+    pub const TAU: f64 = 30.0;
+    /// Shortest interval measured [s].
+    pub const MIN_DT: f64 = 1.0;
+
+    /// Starting at wall time `t` [s] with `n` cycles done.
+    pub fn new(t: f64, n: f64) -> Self {
+        Eta { rate: None, t, n }
+    }
+
+    /// At wall time `t` [s], `n` cycles done: the seconds left to `target` (None: not known
+    /// yet).
+    pub fn update(&mut self, t: f64, n: f64, target: f64) -> Option<f64> {
+        let dt = t - self.t;
+        if dt >= Self::MIN_DT {
+            let now = (n - self.n) / dt;
+            let w = 1.0 - (-dt / Self::TAU).exp();
+            self.rate = Some(match self.rate {
+                None => now,
+                Some(r) => r + w * (now - r),
+            });
+            (self.t, self.n) = (t, n);
+        }
+        self.rate
+            .filter(|r| *r > 0.0)
+            .map(|r| (target - n).max(0.0) / r)
+    }
+}
+
+/// Seconds as the progress bar shows a time to go: "ETA ~40 s", "~7 min", "~1.5 h".
+fn eta_text(s: Option<f64>) -> String {
+    match s {
+        None => "ETA …".into(),
+        Some(s) if s < 90.0 => format!("ETA ~{:.0} s", s),
+        Some(s) if s < 5400.0 => format!("ETA ~{:.0} min", s / 60.0),
+        Some(s) => format!("ETA ~{:.1} h", s / 3600.0),
+    }
+}
+
 /// The configuration as it takes part in a checkpoint (the figures switch does not matter).
 fn config_json(cfg: &Config) -> String {
     let mut c = cfg.clone();
@@ -231,7 +282,7 @@ fn progress_bar(total: f64, show: bool) -> ProgressBar {
         },
     );
     if let Ok(style) = ProgressStyle::with_template(
-        "{spinner} [{elapsed_precise}] {bar:30} {human_pos}/{human_len} cycles · {msg} · ETA {eta}",
+        "{spinner} [{elapsed_precise}] {bar:30} {human_pos}/{human_len} cycles · {msg}",
     ) {
         pb.set_style(style);
     }
@@ -326,6 +377,7 @@ impl Loop<'_> {
         let mut last_checkpoint = Instant::now();
         let mut steps_here = 0u64;
         let every = cfg.output.checkpoint_every;
+        let mut eta = Eta::new(0.0, lp.n);
 
         while lp.n < cfg.cycles {
             if opts
@@ -416,18 +468,55 @@ impl Loop<'_> {
             }
             if let Some(s) = &lp.last {
                 pb.set_position(lp.n as u64);
+                let left = eta.update(lp.started.elapsed().as_secs_f64(), lp.n, cfg.cycles);
                 pb.set_message(format!(
-                    "{} passages ({} run) · mean {} mm · max {} mm · ΔN {:.0}",
+                    "{} passages ({} run) · mean {} mm · max {} mm · ΔN {:.0} · {}",
                     s.passages,
                     lp.passages_run,
                     mm(s.mean),
                     mm(s.max),
-                    lp.schedule.current_delta_n()
+                    lp.schedule.current_delta_n(),
+                    eta_text(left)
                 ));
             }
         }
         lp.flush(true)?;
         pb.finish_and_clear();
         Ok(lp.summary(true))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_eta_follows_a_sudden_speed_up_gradually() {
+        // 100 cycles/s for a minute, 10⁶ to go; then ΔN grows and 3000 cycles/s for 1 s.
+        let mut e = Eta::new(0.0, 0.0);
+        let mut left = None;
+        for k in 1..=60 {
+            left = e.update(f64::from(k), 100.0 * f64::from(k), 1e6);
+        }
+        let before = left.unwrap();
+        assert!((before - (1e6 - 6000.0) / 100.0).abs() < 1.0, "{before}");
+        let after = e.update(61.0, 6000.0 + 3000.0, 1e6).unwrap();
+        // The instantaneous estimate would be 30 times smaller; the smoothed one moves by
+        // the weight of one second in thirty.
+        assert!(after < before && after > 0.5 * before, "{before} → {after}");
+        // Sustained, the new rate takes over.
+        for k in 62..=300 {
+            left = e.update(f64::from(k), 9000.0 + 3000.0 * f64::from(k - 61), 1e9);
+        }
+        let r = (1e9 - (9000.0 + 3000.0 * 239.0)) / left.unwrap();
+        assert!((r / 3000.0 - 1.0).abs() < 0.01, "rate {r}");
+    }
+
+    #[test]
+    fn eta_texts() {
+        assert_eq!(eta_text(None), "ETA …");
+        assert_eq!(eta_text(Some(13.2)), "ETA ~13 s");
+        assert_eq!(eta_text(Some(420.0)), "ETA ~7 min");
+        assert_eq!(eta_text(Some(9000.0)), "ETA ~2.5 h");
     }
 }

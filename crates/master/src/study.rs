@@ -332,6 +332,50 @@ fn yes(b: bool) -> &'static str {
     }
 }
 
+/// The table's note of a run: a few words, its full explanation added to `notes` (printed
+/// under the table, numbered) so that the table never cuts a sentence.
+fn note(s: &Summary, notes: &mut Vec<String>) -> String {
+    let mut short = Vec::new();
+    if let Some(f) = &s.failure {
+        notes.push(f.clone());
+        let at = if s.failed_sleepers.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " at sleeper {}",
+                s.failed_sleepers
+                    .iter()
+                    .map(usize::to_string)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        };
+        short.push(format!(
+            "track failure after N = {}{at} (note {})",
+            s.cycles,
+            notes.len()
+        ));
+    }
+    if !s.out_of_range_sleepers.is_empty() {
+        notes.push(format!(
+            "The {} law was used outside its validity range at {} sleepers ({}): their settlements are extrapolations (summary.json \"outOfRangeSleepers\"; ringed on the run's plots).",
+            s.config.law.name.label(),
+            s.out_of_range_sleepers.len(),
+            s.out_of_range_sleepers
+                .iter()
+                .map(usize::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        short.push(format!(
+            "law outside its validity range at {} sleepers (note {})",
+            s.out_of_range_sleepers.len(),
+            notes.len()
+        ));
+    }
+    short.join("; ")
+}
+
 /// The markdown comparison of a study with the paper's reported outcomes.
 pub fn comparison(
     case: &str,
@@ -357,6 +401,7 @@ pub fn comparison(
         "| vehicle | law | N | mean | max | SD | SD at N/5 | peak ballast force [kN] | passages (run) | steps | wall [s] | note |"
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+    let mut notes: Vec<String> = Vec::new();
     for r in runs {
         let h = &r.history;
         let n = r.summary.cycles;
@@ -380,12 +425,20 @@ pub fn comparison(
             r.summary.passages_run,
             r.summary.steps,
             r.summary.wall_time_seconds,
-            r.summary
-                .failure
-                .as_deref()
-                .map(|f| f.chars().take(160).collect::<String>().replace('|', "/"))
-                .unwrap_or_default()
+            note(&r.summary, &mut notes)
         );
+    }
+    let _ = writeln!(
+        s,
+        "\nN: load cycles reached (fewer than configured when the run ended early). mean, max, SD: \
+         the settlement over all sleepers at N; SD at N/5: its standard deviation at a fifth of N. \
+         passages: passages on the accepted path, each applying ΔN load cycles to the laws; \
+         (run): passages simulated in all, rejected steps and step doubling's second passages \
+         included (the cost). steps: accepted ΔN steps of the schedule (docs/master.md). \
+         wall: the run's wall-clock time."
+    );
+    for (k, n) in notes.iter().enumerate() {
+        let _ = writeln!(s, "\n{}. {n}", k + 1);
     }
     for f in failures {
         let _ = writeln!(s, "\nFailed: {f}");
