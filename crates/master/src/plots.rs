@@ -90,6 +90,10 @@ pub struct Mark {
     pub cross: bool,
 }
 
+/// Two series closer than this fraction of the y range everywhere are one line on the
+/// chart (2 px, the line width, of its 500).
+pub const COINCIDE: f64 = 4e-3;
+
 /// What [`chart`] draws.
 pub struct Chart<'a> {
     pub title: &'a str,
@@ -103,11 +107,12 @@ pub struct Chart<'a> {
     pub marks: Vec<Mark>,
 }
 
-/// Series whose points coincide (within 1e-6 of the y range) drawn once, named together:
-/// "N = 1000, N = 20000 (coincide)". Returns the names and points of the groups.
+/// Series whose points coincide on the chart (within [`COINCIDE`] of the y range: about a
+/// line's width) drawn once, named together: "N = 1000, N = 20000 (coincide on this
+/// scale)".
 pub fn merge_coinciding(series: &[Series]) -> Vec<Series> {
     let (_, _, y0, y1) = bounds(series);
-    let tol = 1e-6 * (y1 - y0).abs().max(1e-300);
+    let tol = COINCIDE * (y1 - y0).abs().max(1e-300);
     let same = |a: &Series, b: &Series| {
         a.points.len() == b.points.len()
             && a.points.iter().zip(&b.points).all(|(p, q)| {
@@ -125,7 +130,7 @@ pub fn merge_coinciding(series: &[Series]) -> Vec<Series> {
         .into_iter()
         .map(|(names, s)| Series {
             name: if names.len() > 1 {
-                format!("{} (coincide)", names.join(", "))
+                format!("{} (coincide on this scale)", names.join(", "))
             } else {
                 s.name.clone()
             },
@@ -572,11 +577,11 @@ mod tests {
     fn coinciding_series_are_drawn_once_and_named_together() {
         let m = merge_coinciding(&[
             s("N = 1", &[1.0, 2.0]),
-            s("N = 2", &[1.0, 2.0]),
-            s("N = 3", &[1.5, 2.0]),
+            s("N = 2", &[1.0, 2.0 + 0.5 * COINCIDE]),
+            s("N = 3", &[1.0 + 2.0 * COINCIDE, 2.0]),
         ]);
         assert_eq!(m.len(), 2);
-        assert_eq!(m[0].name, "N = 1, N = 2 (coincide)");
+        assert_eq!(m[0].name, "N = 1, N = 2 (coincide on this scale)");
         assert_eq!(m[1].name, "N = 3");
     }
 
