@@ -116,8 +116,14 @@ pub fn run_away(cfg: &Config, n: f64, sleeper: usize, settlement: f64) -> Failur
 
 /// The first clause of the FMU's explanation, without its call name ("fmi2DoStep: ").
 fn first_sentence(detail: &str) -> String {
-    let last = detail.rsplit(" | ").next().unwrap_or(detail);
-    let body = last.split_once(": ").map(|(_, b)| b).unwrap_or(last);
+    let mut body = detail.rsplit(" | ").next().unwrap_or(detail);
+    // "fmi2DoStep returned fmi2Discard: fmi2DoStep: …": every call name off.
+    while let Some((head, rest)) = body.split_once(": ") {
+        if !head.starts_with("fmi2") {
+            break;
+        }
+        body = rest;
+    }
     body.split(". ").next().unwrap_or(body).trim().to_string()
 }
 
@@ -132,6 +138,69 @@ mod tests {
             vec![9, 12]
         );
         assert_eq!(sleepers_named("sleeper[3"), Vec::<usize>::new());
+    }
+
+    fn cfg(law: &str) -> Config {
+        Config::from_toml_str(
+            &format!(
+                "cycles = 1000\n[vehicle]\npreset = \"class91\"\n[law]\nname = \"{law}\"\n[schedule]\nkind = \"fixed\"\ndeltaN = 100\n"
+            ),
+            "test",
+        )
+        .unwrap()
+    }
+
+    const LAW: &str = "fmi2DoStep returned fmi2Discard: fmi2SetReal: cyclesPerPassage = Real(23.5) | fmi2DoStep: settlement law failed at 2 sleeper(s) at the end of passage 7 (cycles 164.5): sleeper[4]: the law reports failure; sleeper[11]: the law reports failure. The step stopped at t = 2.1 (fmi2GetRealStatus(fmi2LastSuccessfulTime)); restore a state saved before the step with fmi2SetFMUstate and continue with a smaller cyclesPerPassage";
+
+    #[test]
+    fn a_law_failure_in_plain_words() {
+        let f = discarded(&cfg("semi-analytical"), 141.0, LAW);
+        assert_eq!(f.sleepers, vec![4, 11]);
+        for part in [
+            "after N = 141",
+            "semi-analytical",
+            "sleepers 4 and 11",
+            "σu",
+            "N = 141, is in sleepers.csv",
+            "feedbackMode",
+        ] {
+            assert!(f.message.contains(part), "{part:?} in {}", f.message);
+        }
+        assert!(!f.message.contains("fmi2") && !f.message.contains("Real("));
+        assert_eq!(f.detail, LAW);
+        // Other laws have no σu.
+        assert!(!discarded(&cfg("sato"), 141.0, LAW).message.contains("σu"));
+    }
+
+    #[test]
+    fn a_loss_of_contact_and_a_run_away_in_plain_words() {
+        let d = "fmi2DoStep returned fmi2Discard: fmi2DoStep: long loss of contact in passage 851: a wheel was off the rail in 40 of 100 time steps (40 %, at most 20 % allowed; see lossOfContactSteps): the rail is too rough or the speed too high for the contact model. The step stopped at t = 3";
+        let f = discarded(&cfg("sato"), 291708.0, d);
+        assert!(f.sleepers.is_empty());
+        assert!(
+            f.message.contains("lost contact with the rail"),
+            "{}",
+            f.message
+        );
+        assert!(f.message.contains("vehicle.speed") && !f.message.contains("fmi2"));
+        let r = run_away(&cfg("sato"), 460109.0, 179, 0.1005);
+        assert_eq!(r.sleepers, vec![179]);
+        assert!(r
+            .message
+            .contains("sleeper 179 settled 100.5 mm, beyond maxSettlement = 100 mm"));
+        assert!(r.message.contains("track failure at N = 460109"));
+    }
+
+    #[test]
+    fn another_discard_keeps_the_fmu_reason_without_its_call_names() {
+        let d = "fmi2DoStep returned fmi2Discard: fmi2DoStep: something new at sleeper[2]. The step stopped at t = 3";
+        let f = discarded(&cfg("guerin"), 10.0, d);
+        assert_eq!(f.sleepers, vec![2]);
+        assert!(
+            f.message.contains("(something new at sleeper[2])"),
+            "{}",
+            f.message
+        );
     }
 
     #[test]
