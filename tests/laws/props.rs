@@ -53,7 +53,11 @@ proptest! {
     }
 
     #[test]
-    fn semi_updates_add_up(s2 in 150e3..1.0e6f64, n1 in 1.0..2e4f64, n2 in 1.0..2e4f64) {
+    fn semi_updates_add_up(s2 in 150e3..1.0e6f64, n1 in 1u32..20_000, n2 in 1u32..20_000) {
+        // Whole cycle counts: while the model goes cycle by cycle (the first cycles), a
+        // fraction of a cycle is a linear share of that cycle's increment, so 1.5 + 1 cycles
+        // and 2.5 cycles differ by design (4e-4 relative was seen); whole cycles add up.
+        let (n1, n2) = (f64::from(n1), f64::from(n2));
         let m = Material::new(&SemiParams::default(), 109.7e6);
         let once = m.advance_closed(0.0, s2, 0.0, n1 + n2);
         let twice = m.advance_closed(0.0, s2, m.advance_closed(0.0, s2, 0.0, n1), n2);
