@@ -407,7 +407,7 @@ impl BeforeInit for Fmu {
         let table = &self.table;
         let inst = unsafe { &*(self.c as *const Instance) };
         let v = table.by_name(name).unwrap();
-        tracksettle::fmi2::vars::get_real(table, &inst.model, v.id)
+        tracksettle::fmi2::vars::get_real(&inst.model, v.id)
     }
 }
 

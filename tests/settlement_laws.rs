@@ -2,6 +2,7 @@
 //! parameter table, validation, apply's edge cases).
 
 use approx::assert_relative_eq;
+use tracksettle::params::Range;
 use tracksettle::settlement::{
     self, apply, find_parameter, law_parameters, CycleLoad, FrohlingForm, LawKind, LawParams,
     RangePolicy, SatoForm, SatoParams, SleeperState,
@@ -251,16 +252,15 @@ fn parameter_table_matches_defaults_and_round_trips() {
             "{}",
             s.name
         );
-        assert_eq!((s.get)(&d), s.default, "{} default", s.name);
-        s.check(s.default).unwrap();
+        let default = s.default.expect("a law constant's default");
+        assert_eq!((s.get)(&d), default, "{} default", s.name);
+        s.check(default).unwrap();
         // set/get round trip with another allowed value
         let mut p = d;
-        let v = if s.integer {
-            s.max.min(s.default + 1.0)
-        } else if s.max.is_finite() && s.min.is_finite() {
-            0.5 * (s.min + s.max)
-        } else {
-            s.default * 1.5 + 1.0
+        let v = match s.range {
+            Range::Int(_, hi) => (hi as f64).min(default + 1.0),
+            Range::Interval { lo, hi, .. } if lo.is_finite() && hi.is_finite() => 0.5 * (lo + hi),
+            _ => default * 1.5 + 1.0,
         };
         if s.check(v).is_ok() {
             s.set_checked(&mut p, v).unwrap();

@@ -168,7 +168,7 @@ pub fn native_run(a: NativeRunArgs) -> Result<()> {
     let mut model = Model::new(config.params.clone());
     for s in &a.set {
         let (var, value) = vars::parse_assignment(&table, s)?;
-        vars::set(&table, &mut model, &var, value)?;
+        vars::set(&mut model, &var, value)?;
     }
     if a.steps_per_passage == 0 {
         return Err(Error::invalid("--steps-per-passage", 0, "an integer >= 1"));

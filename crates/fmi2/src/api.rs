@@ -553,7 +553,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut fmi2Real,
 ) -> Fmi2Status {
     get_values(c, Func::GetReal, vr, nvr, value, "Real", |inst, id| {
-        vars::get_real(&inst.table, &inst.model, id)
+        vars::get_real(&inst.model, id)
     })
 }
 
@@ -571,7 +571,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
         nvr,
         value,
         "Integer",
-        |inst, id| vars::get_integer(&inst.table, &inst.model, id),
+        |inst, id| vars::get_integer(&inst.model, id),
     )
 }
 
@@ -650,7 +650,7 @@ unsafe fn set_values(
                     ),
                 );
             };
-            if let Err(e) = vars::set(&inst.table, &mut inst.model, var, value) {
+            if let Err(e) = vars::set(&mut inst.model, var, value) {
                 return fail(inst, func, e);
             }
             inst.log

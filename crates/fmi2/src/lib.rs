@@ -29,7 +29,7 @@ pub mod instance;
 pub mod machine;
 pub mod snapshot;
 
-pub use tracksettle_fmu::{laws, package, resources, vars, xml, LOG_CATEGORIES, MODEL_IDENTIFIER};
+pub use tracksettle_fmu::{package, resources, vars, xml, LOG_CATEGORIES, MODEL_IDENTIFIER};
 
 // The physics and the error type under the crate paths the modules use (`crate::model`, …).
 use tracksettle_common::error;

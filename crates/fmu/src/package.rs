@@ -216,7 +216,7 @@ pub fn preset_variables(
         .iter()
         .filter(|v| v.causality == Causality::Parameter && v.ty == VarType::Real)
         .filter(|v| v.name.starts_with("vehicle.") || v.name.starts_with("contact."))
-        .map(|v| (v.name.clone(), get_real(&table, &model, v.id)))
+        .map(|v| (v.name.clone(), get_real(&model, v.id)))
         .collect()
 }
 

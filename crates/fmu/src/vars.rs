@@ -10,13 +10,15 @@
 
 use std::fmt::Write as _;
 
+use crate::contact::ContactParams;
+use crate::dynamics::SolverParams;
 use crate::error::{Error, Num};
 use crate::model::{Model, ModelParams};
-use crate::settlement::LawKind;
-use crate::track::FeedbackMode;
+use crate::params::ParamSpec;
+use crate::settlement::law_parameters;
+use crate::track::{Track, TrackParams, SLEEPER_STIFFNESS};
+use crate::vehicle::VehicleParams;
 use crate::Result;
-
-use super::laws::{self, LawEntry};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum VarType {
@@ -98,141 +100,42 @@ pub enum Value {
     Boolean(bool),
 }
 
-/// The values a settable variable accepts (checked in `fmi2Set*`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Range {
-    /// Any finite number.
-    Finite,
-    /// Finite and > 0 (the XML says min="0": FMI ranges are inclusive).
-    Positive,
-    /// Finite and ≥ 0.
-    NonNegative,
-    /// Finite and within [lo, hi].
-    Closed(f64, f64),
-    /// Finite and within lo..hi, each end open or closed (infinite ends allowed).
-    Interval {
-        lo: f64,
-        hi: f64,
-        lo_open: bool,
-        hi_open: bool,
-    },
-    /// Integer within [lo, hi].
-    Int(i32, i32),
-    /// Either Boolean value.
-    Bool,
-    /// Not settable (outputs, calculated parameters).
-    None,
+/// The values a settable variable accepts (checked in `fmi2Set*`): the physics' own.
+pub use crate::params::Range;
+
+/// A parameter: its entry in one of the physics' spec tables (index into the table), or
+/// the per-sleeper trackbed stiffness. Indices are 0-based.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Param {
+    /// [`VehicleParams::SPEC`].
+    Vehicle(usize),
+    /// [`ContactParams::SPEC`].
+    Contact(usize),
+    /// [`TrackParams::SPEC`].
+    Track(usize),
+    /// [`Track::SPEC`].
+    Geometry(usize),
+    /// [`ModelParams::SPEC`].
+    Model(usize),
+    /// [`law_parameters`].
+    Law(usize),
+    /// [`SolverParams::SPEC`].
+    Solver(usize),
+    /// [`SLEEPER_STIFFNESS`] of sleeper i.
+    SleeperStiffness(usize),
 }
 
-impl Range {
-    /// (min, max) for the XML.
-    pub fn bounds(self) -> (Option<f64>, Option<f64>) {
-        match self {
-            Range::Positive | Range::NonNegative => (Some(0.0), None),
-            Range::Closed(lo, hi) => (Some(lo), Some(hi)),
-            Range::Interval { lo, hi, .. } => {
-                (lo.is_finite().then_some(lo), hi.is_finite().then_some(hi))
-            }
-            Range::Int(lo, hi) => (Some(lo as f64), Some(hi as f64)),
-            Range::Finite | Range::Bool | Range::None => (None, None),
-        }
-    }
-
-    /// Human-readable description of what is accepted.
-    pub fn describe(self) -> String {
-        match self {
-            Range::Finite => "a finite number".into(),
-            Range::Positive => "a finite number > 0".into(),
-            Range::NonNegative => "a finite number >= 0".into(),
-            Range::Closed(lo, hi) => format!("a finite number in [{lo}, {hi}]"),
-            Range::Interval {
-                lo,
-                hi,
-                lo_open,
-                hi_open,
-            } => {
-                let l = if lo == f64::NEG_INFINITY {
-                    "(-inf".to_string()
-                } else {
-                    format!("{}{lo}", if lo_open { "(" } else { "[" })
-                };
-                let h = if hi == f64::INFINITY {
-                    "inf)".to_string()
-                } else {
-                    format!("{hi}{}", if hi_open { ")" } else { "]" })
-                };
-                format!("a finite number in {l}, {h}")
-            }
-            Range::Int(lo, hi) => format!("an integer in [{lo}, {hi}]"),
-            Range::Bool => "true or false".into(),
-            Range::None => "nothing (not settable)".into(),
-        }
-    }
-
-    pub fn accepts_real(self, v: f64) -> bool {
-        v.is_finite()
-            && match self {
-                Range::Finite => true,
-                Range::Positive => v > 0.0,
-                Range::NonNegative => v >= 0.0,
-                Range::Closed(lo, hi) => v >= lo && v <= hi,
-                Range::Interval {
-                    lo,
-                    hi,
-                    lo_open,
-                    hi_open,
-                } => {
-                    (if lo_open { v > lo } else { v >= lo })
-                        && (if hi_open { v < hi } else { v <= hi })
-                }
-                Range::Int(..) | Range::Bool | Range::None => false,
-            }
-    }
-
-    pub fn accepts_integer(self, v: i32) -> bool {
-        matches!(self, Range::Int(lo, hi) if v >= lo && v <= hi)
-    }
-}
-
-/// What a variable is in the model (the dispatch target). Indices are 0-based.
+/// What a variable is in the model (the dispatch target). Indices are 0-based. Every
+/// variant has a getter in [`get`] (an exhaustive match: a new variable without one does
+/// not compile).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VarId {
-    VehicleSpeed,
-    AxleLoad,
-    UnsprungMass,
-    BogieMass,
-    BogiePitchInertia,
-    PrimaryStiffness,
-    PrimaryDamping,
-    Wheelbase,
-    SleeperSpacing,
-    RailBendingStiffness,
-    RailMass,
-    PadStiffness,
-    PadDamping,
-    SleeperMass,
-    BallastDamping,
-    SoffitArea,
-    HertzConstant,
-    IrregularityScale,
-    FeedbackMode,
-    Law,
-    LawParam(usize),
-    TimeStep,
-    ElementsPerBay,
-    RunInSleepers,
-    RunOutSleepers,
-    LeadIn,
-    LeadOut,
-    Window,
-    WindowAhead,
-    WindowBehind,
+    Param(Param),
     CyclesPerPassage,
     PassageDuration,
     ContactForce(usize),
     ContactForcePeak(usize),
     ContactForceMin(usize),
-    SleeperStiffness(usize),
     SettlementIncrement(usize),
     SleeperForce(usize),
     ForcePeak(usize),
@@ -249,8 +152,6 @@ pub enum VarId {
     FailedSleepers,
     OutOfRangeSleepers,
     LossOfContactSteps,
-    MaxPassageWork,
-    ContinueAfterFailure,
     TrackFailed,
 }
 
@@ -290,7 +191,6 @@ impl Variable {
 pub struct VarTable {
     pub vars: Vec<Variable>,
     pub n_sleepers: usize,
-    pub laws: Vec<LawEntry>,
     /// FNV-1a of the complete default parameters (postcard bytes), so the GUID also covers
     /// what no variable shows (e.g. the irregularity profile).
     pub params_digest: u64,
@@ -337,52 +237,45 @@ impl B {
         });
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn param(
-        &mut self,
-        name: &str,
-        id: VarId,
-        unit: &str,
-        desc: &str,
-        start: f64,
-        range: Range,
-        source: &str,
-    ) {
+    /// The parameter `s` of a part, read from `part` for its start value.
+    /// Panics if an Integer's start value does not fit an FMI Integer (fmi2Instantiate
+    /// logs it and returns NULL).
+    fn spec<P>(&mut self, s: &ParamSpec<P>, name: String, id: Param, part: &P) {
+        let x = (s.get)(part);
+        if s.integer() && !(i32::MIN as f64..=i32::MAX as f64).contains(&x) {
+            panic!("{name} = {x} does not fit an FMI Integer");
+        }
+        let (ty, unit, start) = typed(s, x);
+        let variability = if s.tunable {
+            Variability::Tunable
+        } else {
+            Variability::Fixed
+        };
         self.push(
             name,
-            id,
-            VarType::Real,
+            VarId::Param(id),
+            ty,
             Causality::Parameter,
-            Variability::Fixed,
-            Some(unit),
-            desc,
-            Some(Value::Real(start)),
-            range,
-            source,
+            variability,
+            unit,
+            s.description,
+            Some(start),
+            s.range,
+            s.source,
         );
     }
 
-    fn int_param(
+    /// Every entry of `table` whose name `keep` accepts, in the table's order.
+    fn specs<P>(
         &mut self,
-        name: &str,
-        id: VarId,
-        desc: &str,
-        start: i32,
-        range: Range,
-        source: &str,
+        table: &[ParamSpec<P>],
+        part: &P,
+        id: fn(usize) -> Param,
+        keep: impl Fn(&str) -> bool,
     ) {
-        self.push(
-            name,
-            id,
-            VarType::Integer,
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            desc,
-            Some(Value::Integer(start)),
-            range,
-            source,
-        );
+        for (k, s) in table.iter().enumerate().filter(|(_, s)| keep(s.name)) {
+            self.spec(s, s.name.to_string(), id(k), part);
+        }
     }
 
     fn output(
@@ -409,297 +302,35 @@ impl B {
     }
 }
 
-const SRC_TRACK: &str = "the packaged track file (resources/track/), see data/tracks/README.md";
-const SRC_SOLVER: &str =
-    "the engine's defaults from its convergence study (dynamics module, docs/engine.md)";
+/// Parameters added to the FMU after its outputs, listed after them (in this order), so the
+/// earlier variables' value references stay as they were.
+const APPENDED: [&str; 2] = ["solver.maxPassageWork", "failure.continueRun"];
 
-fn usize_to_i32(name: &str, v: usize) -> i32 {
-    i32::try_from(v).unwrap_or_else(|_| panic!("{name} = {v} does not fit an FMI Integer"))
+/// Type, unit and value of parameter `s` at value `x` (its accessor's `f64`): Int is an
+/// Integer (saturated to the i32 range), Bool a Boolean (neither with a unit), anything
+/// else a Real.
+fn typed<P>(s: &ParamSpec<P>, x: f64) -> (VarType, Option<&'static str>, Value) {
+    match s.range {
+        Range::Int(..) => (VarType::Integer, None, Value::Integer(x as i32)),
+        Range::Bool => (VarType::Boolean, None, Value::Boolean(x != 0.0)),
+        _ => (VarType::Real, Some(s.unit), Value::Real(x)),
+    }
 }
 
 impl VarTable {
     /// The table for these default parameters (their values become the start values).
     pub fn new(d: &ModelParams) -> Self {
         let n = d.n_sleepers();
-        let laws = laws::entries();
         let mut b = B { vars: Vec::new() };
-        let v = &d.vehicle;
-        let c = |lo: f64, hi: f64| Range::Closed(lo, hi);
-        b.push(
-            "vehicle.speed",
-            VarId::VehicleSpeed,
-            VarType::Real,
-            Causality::Parameter,
-            Variability::Tunable,
-            Some("m/s"),
-            "Running speed; a change takes effect from the next passage",
-            Some(Value::Real(v.speed)),
-            c(0.1, 150.0),
-            "Table 4 via the packaged vehicle preset (Class 91: 200 km/h; freight: 80 km/h)",
-        );
-        b.param(
-            "vehicle.axleLoad",
-            VarId::AxleLoad,
-            "kg",
-            "Mass per axle; static wheel load is axleLoad*g/2",
-            v.axle_load,
-            c(1000.0, 50_000.0),
-            "Table 4 via the packaged vehicle preset (Class 91: 20 t; freight: 22.5 t)",
-        );
-        b.param(
-            "vehicle.unsprungMass",
-            VarId::UnsprungMass,
-            "kg",
-            "Unsprung mass per wheelset; each modelled wheel carries half",
-            v.unsprung_mass,
-            c(50.0, 10_000.0),
-            "Table 4 via the packaged vehicle preset (Class 91: 1300 kg; freight: 1350 kg)",
-        );
-        b.param(
-            "vehicle.bogieMass",
-            VarId::BogieMass,
-            "kg",
-            "Half the bogie frame mass",
-            v.bogie_mass,
-            c(10.0, 20_000.0),
-            "assumed typical bogie frame (vehicle module, docs/engine.md): Class 91 1300 kg, freight 650 kg",
-        );
-        b.param(
-            "vehicle.bogiePitchInertia",
-            VarId::BogiePitchInertia,
-            "kg.m2",
-            "Half the bogie frame pitch inertia",
-            v.bogie_pitch_inertia,
-            c(1.0, 100_000.0),
-            "assumed: about m*(wb^2 + depth^2)/12 of the frame (vehicle module, docs/engine.md)",
-        );
-        b.param(
-            "vehicle.primaryStiffness",
-            VarId::PrimaryStiffness,
-            "N/m",
-            "Primary suspension stiffness per wheel",
-            v.primary_stiffness,
-            c(1e4, 1e9),
-            "assumed typical primary suspension (vehicle module, docs/engine.md)",
-        );
-        b.param(
-            "vehicle.primaryDamping",
-            VarId::PrimaryDamping,
-            "N.s/m",
-            "Primary suspension damping per wheel",
-            v.primary_damping,
-            c(0.0, 1e7),
-            "assumed typical primary damping (vehicle module, docs/engine.md)",
-        );
-        b.param(
-            "vehicle.wheelbase",
-            VarId::Wheelbase,
-            "m",
-            "Distance between the two wheels",
-            v.wheelbase,
-            c(0.5, 20.0),
-            "assumed typical bogie wheelbase: locomotive 3.35 m, Y25 freight 1.8 m (vehicle module)",
-        );
-        b.param(
-            "contact.hertzConstant",
-            VarId::HertzConstant,
-            "N/m1.5",
-            "Hertz constant C of F = C*delta^1.5",
-            v.contact.hertz_constant,
-            c(1e8, 1e13),
-            "8.7e10 N/m^1.5 for a ~0.46 m wheel on a UIC60 rail (contact module)",
-        );
-        let t = &d.track.params;
-        b.param(
-            "track.sleeperSpacing",
-            VarId::SleeperSpacing,
-            "m",
-            "Distance between sleepers",
-            t.sleeper_spacing,
-            c(0.3, 1.2),
-            "usual UK/European concrete-sleeper spacing, 0.6-0.65 m (track module)",
-        );
-        b.param(
-            "track.railBendingStiffness",
-            VarId::RailBendingStiffness,
-            "N.m2",
-            "E*I of one rail",
-            t.rail_bending_stiffness,
-            c(1e5, 1e8),
-            "UIC60 (60E1) rail: E = 210 GPa, I = 3.04e-5 m^4 (EN 13674-1)",
-        );
-        b.param(
-            "track.railMass",
-            VarId::RailMass,
-            "kg/m",
-            "Mass of one rail per length",
-            t.rail_mass,
-            c(10.0, 200.0),
-            "UIC60 (60E1) rail, 60.3 kg/m (EN 13674-1)",
-        );
-        b.param(
-            "track.padStiffness",
-            VarId::PadStiffness,
-            "N/m",
-            "Rail pad stiffness per rail seat",
-            t.pad_stiffness,
-            c(1e6, 1e11),
-            "assumed medium-stiff studded pad, inside the 100-1000 MN/m used in VTI studies (track module)",
-        );
-        b.param(
-            "track.padDamping",
-            VarId::PadDamping,
-            "N.s/m",
-            "Rail pad damping per rail seat",
-            t.pad_damping,
-            c(0.0, 1e7),
-            "assumed typical (tens of kN.s/m are usual in VTI models; track module)",
-        );
-        b.param(
-            "track.sleeperMass",
-            VarId::SleeperMass,
-            "kg",
-            "Half a sleeper (one rail seat)",
-            t.sleeper_mass,
-            c(1.0, 2000.0),
-            "half of a ~290 kg UK G44 concrete sleeper (track module)",
-        );
-        b.param(
-            "track.ballastDamping",
-            VarId::BallastDamping,
-            "N.s/m",
-            "Trackbed (ballast) damping per sleeper end",
-            t.ballast_damping,
-            c(0.0, 1e7),
-            "assumed typical per sleeper end (tens of kN.s/m; track module)",
-        );
-        b.param(
-            "track.soffitArea",
-            VarId::SoffitArea,
-            "m2",
-            "Soffit area of a whole sleeper, As of Eq. 14 (stress = force/(As/2))",
-            t.soffit_area,
-            c(0.01, 5.0),
-            "G44 sleeper, 2.5 m x 0.285 m at the base (track module)",
-        );
-        b.param(
-            "track.irregularityScale",
-            VarId::IrregularityScale,
-            "1",
-            "Multiplies the track's initial vertical rail irregularity (1 as packaged, 0 a perfectly smooth rail); settlement feedback is unaffected",
-            d.track.irregularity_scale,
-            c(0.0, 100.0),
-            "1: the packaged irregularity unscaled (track module: synthetic FRA class 6 profile unless the track file gives one)",
-        );
-        b.int_param(
-            "track.feedbackMode",
-            VarId::FeedbackMode,
-            "How settlement enters the dynamics: 0 as rail irregularity (the paper, Section 5.1), 1 at the sleeper-ballast interface (the trackbed spring's base moves down and takes no tension, so a sleeper can hang over a void; past the paper, its Section 6)",
-            feedback_code(d.track.feedback),
-            Range::Int(0, 1),
-            "0: the paper's approach (track module)",
-        );
-        b.int_param(
-            "settlement.law",
-            VarId::Law,
-            "Settlement law: 0 external (sleeper[i].settlementIncrement inputs), 1 Guerin, 2 Sato, 3 Frohling, 4 semi-analytical (closed form per cycle), 5 semi-analytical (numerical integration of Eq. 8)",
-            d.law.code(),
-            Range::Int(0, 5),
-            "the packager's --law option (default 4, the paper's semi-analytical model)",
-        );
-        for (k, e) in laws.iter().enumerate() {
-            let start = (e.get)(&d.law_params);
-            let (ty, unit, start) = match e.ty {
-                VarType::Integer => (VarType::Integer, None, Value::Integer(start as i32)),
-                _ => (VarType::Real, e.unit.as_deref(), Value::Real(start)),
-            };
-            b.push(
-                e.name.clone(),
-                VarId::LawParam(k),
-                ty,
-                Causality::Parameter,
-                Variability::Fixed,
-                unit,
-                e.description.clone(),
-                Some(start),
-                e.range,
-                e.source.clone(),
-            );
-        }
-        let s = &d.solver;
-        b.param(
-            "solver.timeStep",
-            VarId::TimeStep,
-            "s",
-            "Target time step; the actual dt is passageDuration/ceil(passageDuration/timeStep)",
-            s.time_step,
-            c(1e-7, 1e-2),
-            SRC_SOLVER,
-        );
-        b.int_param(
-            "solver.elementsPerBay",
-            VarId::ElementsPerBay,
-            "Rail beam elements per sleeper bay",
-            usize_to_i32("elementsPerBay", s.elements_per_bay),
-            Range::Int(1, 64),
-            SRC_SOLVER,
-        );
-        b.int_param(
-            "solver.runInSleepers",
-            VarId::RunInSleepers,
-            "Extra sleepers before the first measured sleeper",
-            usize_to_i32("runInSleepers", s.run_in_sleepers),
-            Range::Int(2, 10_000),
-            SRC_SOLVER,
-        );
-        b.int_param(
-            "solver.runOutSleepers",
-            VarId::RunOutSleepers,
-            "Extra sleepers after the last measured sleeper",
-            usize_to_i32("runOutSleepers", s.run_out_sleepers),
-            Range::Int(2, 10_000),
-            SRC_SOLVER,
-        );
-        b.param("solver.leadIn", VarId::LeadIn, "m", "Distance of the leading wheel before the first measured sleeper at the start of a passage", s.lead_in, c(0.0, 1000.0), SRC_SOLVER);
-        b.param(
-            "solver.leadOut",
-            VarId::LeadOut,
-            "m",
-            "Distance of the trailing wheel past the last measured sleeper at the end of a passage",
-            s.lead_out,
-            c(0.0, 1000.0),
-            SRC_SOLVER,
-        );
-        b.push(
-            "solver.window",
-            VarId::Window,
-            VarType::Boolean,
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            "Integrate only a window of track travelling with the vehicle (false: the whole track)",
-            Some(Value::Boolean(s.window)),
-            Range::Bool,
-            SRC_SOLVER,
-        );
-        b.param(
-            "solver.windowAhead",
-            VarId::WindowAhead,
-            "m",
-            "Window length ahead of the leading wheel",
-            s.window_ahead,
-            c(1.0, 1000.0),
-            SRC_SOLVER,
-        );
-        b.param(
-            "solver.windowBehind",
-            VarId::WindowBehind,
-            "m",
-            "Window length behind the trailing wheel",
-            s.window_behind,
-            c(1.0, 1000.0),
-            SRC_SOLVER,
-        );
+        let all = |_: &str| true;
+        b.specs(VehicleParams::SPEC, &d.vehicle, Param::Vehicle, all);
+        b.specs(ContactParams::SPEC, &d.vehicle.contact, Param::Contact, all);
+        b.specs(TrackParams::SPEC, &d.track.params, Param::Track, all);
+        b.specs(Track::SPEC, &d.track, Param::Geometry, all);
+        let early = |name: &str| !APPENDED.contains(&name);
+        b.specs(ModelParams::SPEC, d, Param::Model, early);
+        b.specs(law_parameters(), &d.law_params, Param::Law, all);
+        b.specs(SolverParams::SPEC, &d.solver, Param::Solver, early);
         b.push(
             "cyclesPerPassage",
             VarId::CyclesPerPassage,
@@ -756,19 +387,11 @@ impl VarTable {
                 "Minimum contact force over the last completed passage (0: loss of contact)",
             );
         }
-        for i in 0..n {
-            b.push(
-                format!("sleeper[{}].stiffness", i + 1),
-                VarId::SleeperStiffness(i),
-                VarType::Real,
-                Causality::Parameter,
-                Variability::Fixed,
-                Some("N/m"),
-                "Trackbed (ballast) stiffness under this sleeper end",
-                Some(Value::Real(d.track.stiffness[i])),
-                Range::Closed(1e5, 1e10),
-                SRC_TRACK,
-            );
+        for (i, k) in d.track.stiffness.iter().enumerate() {
+            let name = SLEEPER_STIFFNESS
+                .name
+                .replace("[i]", &format!("[{}]", i + 1));
+            b.spec(&SLEEPER_STIFFNESS, name, Param::SleeperStiffness(i), k);
         }
         for i in 0..n {
             b.push(
@@ -878,27 +501,9 @@ impl VarTable {
             "Time steps of the last completed passage in which a wheel had lost contact",
         );
         // Added after the variables above, so their value references stay as they were.
-        b.param(
-            "solver.maxPassageWork",
-            VarId::MaxPassageWork,
-            "1",
-            "Most work one passage may take, in DOF-steps (internal steps per passage x track DOFs integrated per step); parameters estimated above it are refused at fmi2ExitInitializationMode with the estimate",
-            s.max_passage_work,
-            c(1e6, 1e16),
-            "2e9: about 26 s at the 12.9 ns per DOF-step measured for case study 1 (README), about a minute on a machine half as fast (dynamics module)",
-        );
-        b.push(
-            "failure.continueRun",
-            VarId::ContinueAfterFailure,
-            VarType::Boolean,
-            Causality::Parameter,
-            Variability::Fixed,
-            None,
-            "After a track failure go on: the step returns fmi2OK, trackFailed is true, the failed sleepers are named in a Warning and their settlement is held (false: fmi2Discard and fmi2Terminated)",
-            Some(Value::Boolean(d.continue_after_failure)),
-            Range::Bool,
-            "false: stop at a track failure, as FMI 2.0 masters expect (CONTRACT.md)",
-        );
+        let late = |name: &str| APPENDED.contains(&name);
+        b.specs(SolverParams::SPEC, &d.solver, Param::Solver, late);
+        b.specs(ModelParams::SPEC, d, Param::Model, late);
         b.output(
             "trackFailed",
             VarId::TrackFailed,
@@ -911,7 +516,6 @@ impl VarTable {
         VarTable {
             vars: b.vars,
             n_sleepers: n,
-            laws,
             params_digest: fnv1a64(&bytes, 0xcbf2_9ce4_8422_2325),
         }
     }
@@ -965,14 +569,6 @@ fn start_bits(v: Value) -> u64 {
     }
 }
 
-/// `track.feedbackMode` number of a feedback mode.
-fn feedback_code(f: FeedbackMode) -> i32 {
-    match f {
-        FeedbackMode::RailIrregularity => 0,
-        FeedbackMode::SleeperBallast => 1,
-    }
-}
-
 /// FNV-1a, 64 bit, with a given offset basis.
 pub fn fnv1a64(bytes: &[u8], basis: u64) -> u64 {
     let mut h = basis;
@@ -983,84 +579,95 @@ pub fn fnv1a64(bytes: &[u8], basis: u64) -> u64 {
     h
 }
 
-/// Value of a Real variable now.
-pub fn get_real(table: &VarTable, model: &Model, id: VarId) -> f64 {
-    let p = model.params();
-    let g = model.progress();
-    match id {
-        VarId::VehicleSpeed => p.vehicle.speed,
-        VarId::AxleLoad => p.vehicle.axle_load,
-        VarId::UnsprungMass => p.vehicle.unsprung_mass,
-        VarId::BogieMass => p.vehicle.bogie_mass,
-        VarId::BogiePitchInertia => p.vehicle.bogie_pitch_inertia,
-        VarId::PrimaryStiffness => p.vehicle.primary_stiffness,
-        VarId::PrimaryDamping => p.vehicle.primary_damping,
-        VarId::Wheelbase => p.vehicle.wheelbase,
-        VarId::SleeperSpacing => p.track.params.sleeper_spacing,
-        VarId::RailBendingStiffness => p.track.params.rail_bending_stiffness,
-        VarId::RailMass => p.track.params.rail_mass,
-        VarId::PadStiffness => p.track.params.pad_stiffness,
-        VarId::PadDamping => p.track.params.pad_damping,
-        VarId::SleeperMass => p.track.params.sleeper_mass,
-        VarId::BallastDamping => p.track.params.ballast_damping,
-        VarId::SoffitArea => p.track.params.soffit_area,
-        VarId::HertzConstant => p.vehicle.contact.hertz_constant,
-        VarId::IrregularityScale => p.track.irregularity_scale,
-        VarId::LawParam(k) => (table.laws[k].get)(&p.law_params),
-        VarId::TimeStep => p.solver.time_step,
-        VarId::LeadIn => p.solver.lead_in,
-        VarId::LeadOut => p.solver.lead_out,
-        VarId::WindowAhead => p.solver.window_ahead,
-        VarId::WindowBehind => p.solver.window_behind,
-        VarId::MaxPassageWork => p.solver.max_passage_work,
-        VarId::CyclesPerPassage => model.inputs().cycles_per_passage,
-        VarId::PassageDuration => model.passage_duration_if_built().unwrap_or(0.0),
-        VarId::ContactForce(j) => model.contact_force(j),
-        VarId::ContactForcePeak(j) => g.last_wheels[j].max_force,
-        VarId::ContactForceMin(j) => g.last_wheels[j].min_force,
-        VarId::SleeperStiffness(i) => p.track.stiffness[i],
-        VarId::SettlementIncrement(i) => model.inputs().settlement_increment[i],
-        VarId::SleeperForce(i) => model.sleeper_force(i),
-        VarId::ForcePeak(i) => g.last_peaks[i].ballast_force,
-        VarId::DeflectionPeak(i) => g.last_peaks[i].deflection,
-        VarId::StressPeak(i) => g.last_peaks[i].ballast_stress,
-        VarId::Settlement(i) => g.settlement[i],
-        VarId::Cycles => g.cycles,
-        VarId::SettlementMean => model.stats().mean,
-        VarId::SettlementMax => model.stats().max,
-        VarId::SettlementStd => model.stats().std,
-        _ => f64::NAN,
+/// Value of parameter `s` of `part`, typed as its variable.
+fn read<P>(s: &ParamSpec<P>, part: &P) -> Value {
+    typed(s, (s.get)(part)).2
+}
+
+/// Value of a parameter now.
+fn read_param(p: &ModelParams, r: Param) -> Value {
+    match r {
+        Param::Vehicle(k) => read(&VehicleParams::SPEC[k], &p.vehicle),
+        Param::Contact(k) => read(&ContactParams::SPEC[k], &p.vehicle.contact),
+        Param::Track(k) => read(&TrackParams::SPEC[k], &p.track.params),
+        Param::Geometry(k) => read(&Track::SPEC[k], &p.track),
+        Param::Model(k) => read(&ModelParams::SPEC[k], p),
+        Param::Law(k) => read(&law_parameters()[k], &p.law_params),
+        Param::Solver(k) => read(&SolverParams::SPEC[k], &p.solver),
+        Param::SleeperStiffness(i) => read(&SLEEPER_STIFFNESS, &p.track.stiffness[i]),
     }
 }
 
-/// Value of an Integer variable now.
-pub fn get_integer(table: &VarTable, model: &Model, id: VarId) -> i32 {
-    let p = model.params();
-    let sat = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
+/// Sets a parameter (already checked against its range).
+fn write_param(p: &mut ModelParams, r: Param, x: f64) {
+    match r {
+        Param::Vehicle(k) => (VehicleParams::SPEC[k].set)(&mut p.vehicle, x),
+        Param::Contact(k) => (ContactParams::SPEC[k].set)(&mut p.vehicle.contact, x),
+        Param::Track(k) => (TrackParams::SPEC[k].set)(&mut p.track.params, x),
+        Param::Geometry(k) => (Track::SPEC[k].set)(&mut p.track, x),
+        Param::Model(k) => (ModelParams::SPEC[k].set)(p, x),
+        Param::Law(k) => (law_parameters()[k].set)(&mut p.law_params, x),
+        Param::Solver(k) => (SolverParams::SPEC[k].set)(&mut p.solver, x),
+        Param::SleeperStiffness(i) => (SLEEPER_STIFFNESS.set)(&mut p.track.stiffness[i], x),
+    }
+}
+
+/// Value of any variable now, typed as the table says (checked for every variable by a
+/// test). No wildcard: a variable without a getter does not compile.
+pub fn get(model: &Model, id: VarId) -> Value {
+    let g = model.progress();
+    let sat = |v: usize| Value::Integer(i32::try_from(v).unwrap_or(i32::MAX));
     match id {
-        VarId::Law => p.law as i32,
-        VarId::FeedbackMode => feedback_code(p.track.feedback),
-        VarId::LawParam(k) => (table.laws[k].get)(&p.law_params) as i32,
-        VarId::ElementsPerBay => sat(p.solver.elements_per_bay),
-        VarId::RunInSleepers => sat(p.solver.run_in_sleepers),
-        VarId::RunOutSleepers => sat(p.solver.run_out_sleepers),
-        VarId::Passages => i32::try_from(model.progress().passages).unwrap_or(i32::MAX),
+        VarId::Param(r) => read_param(model.params(), r),
+        VarId::CyclesPerPassage => Value::Real(model.inputs().cycles_per_passage),
+        VarId::PassageDuration => Value::Real(model.passage_duration_if_built().unwrap_or(0.0)),
+        VarId::ContactForce(j) => Value::Real(model.contact_force(j)),
+        VarId::ContactForcePeak(j) => Value::Real(g.last_wheels[j].max_force),
+        VarId::ContactForceMin(j) => Value::Real(g.last_wheels[j].min_force),
+        VarId::SettlementIncrement(i) => Value::Real(model.inputs().settlement_increment[i]),
+        VarId::SleeperForce(i) => Value::Real(model.sleeper_force(i)),
+        VarId::ForcePeak(i) => Value::Real(g.last_peaks[i].ballast_force),
+        VarId::DeflectionPeak(i) => Value::Real(g.last_peaks[i].deflection),
+        VarId::StressPeak(i) => Value::Real(g.last_peaks[i].ballast_stress),
+        VarId::Settlement(i) => Value::Real(g.settlement[i]),
+        VarId::Failed(i) => Value::Boolean(g.laws[i].failed),
+        VarId::OutOfRange(i) => Value::Boolean(g.laws[i].out_of_range),
+        VarId::Cycles => Value::Real(g.cycles),
+        VarId::Passages => Value::Integer(i32::try_from(g.passages).unwrap_or(i32::MAX)),
+        VarId::SettlementMean => Value::Real(model.stats().mean),
+        VarId::SettlementMax => Value::Real(model.stats().max),
+        VarId::SettlementStd => Value::Real(model.stats().std),
         VarId::FailedSleepers => sat(model.failed_sleepers()),
         VarId::OutOfRangeSleepers => sat(model.out_of_range_sleepers()),
-        VarId::LossOfContactSteps => sat(model.progress().last_loss_of_contact_steps),
-        _ => 0,
+        VarId::LossOfContactSteps => sat(g.last_loss_of_contact_steps),
+        VarId::TrackFailed => Value::Boolean(g.track_failed),
     }
 }
 
-/// Value of a Boolean variable now.
+/// Value of a Real variable now (`fmi2GetReal` asks for Real variables only).
+pub fn get_real(model: &Model, id: VarId) -> f64 {
+    match get(model, id) {
+        Value::Real(x) => x,
+        Value::Integer(i) => i as f64,
+        Value::Boolean(b) => b as i32 as f64,
+    }
+}
+
+/// Value of an Integer variable now (`fmi2GetInteger` asks for Integer variables only).
+pub fn get_integer(model: &Model, id: VarId) -> i32 {
+    match get(model, id) {
+        Value::Integer(i) => i,
+        Value::Real(x) => x as i32,
+        Value::Boolean(b) => b as i32,
+    }
+}
+
+/// Value of a Boolean variable now (`fmi2GetBoolean` asks for Boolean variables only).
 pub fn get_boolean(model: &Model, id: VarId) -> bool {
-    match id {
-        VarId::Failed(i) => model.progress().laws[i].failed,
-        VarId::OutOfRange(i) => model.progress().laws[i].out_of_range,
-        VarId::Window => model.params().solver.window,
-        VarId::ContinueAfterFailure => model.params().continue_after_failure,
-        VarId::TrackFailed => model.progress().track_failed,
-        _ => false,
+    match get(model, id) {
+        Value::Boolean(b) => b,
+        Value::Integer(i) => i != 0,
+        Value::Real(x) => x != 0.0,
     }
 }
 
@@ -1101,19 +708,17 @@ pub fn check(var: &Variable, value: Value) -> Result<()> {
 
 /// Set a parameter or input (after [`check`]). Fixed parameters need a model that is not
 /// running yet ([`Model::params_mut`] refuses otherwise).
-pub fn set(table: &VarTable, model: &mut Model, var: &Variable, value: Value) -> Result<()> {
+pub fn set(model: &mut Model, var: &Variable, value: Value) -> Result<()> {
     check(var, value)?;
     let x = match value {
         Value::Real(x) => x,
         Value::Integer(i) => i as f64,
         Value::Boolean(b) => b as i32 as f64,
     };
-    let i = match value {
-        Value::Integer(i) => i,
-        _ => 0,
-    };
     match var.id {
-        VarId::VehicleSpeed => return model.set_speed(x),
+        VarId::Param(_) if var.variability == Variability::Tunable => {
+            return model.set_tunable(&var.name, x)
+        }
         VarId::CyclesPerPassage => {
             model.inputs_mut().cycles_per_passage = x;
             return Ok(());
@@ -1135,52 +740,7 @@ pub fn set(table: &VarTable, model: &mut Model, var: &Variable, value: Value) ->
         )
     })?;
     match var.id {
-        VarId::AxleLoad => p.vehicle.axle_load = x,
-        VarId::UnsprungMass => p.vehicle.unsprung_mass = x,
-        VarId::BogieMass => p.vehicle.bogie_mass = x,
-        VarId::BogiePitchInertia => p.vehicle.bogie_pitch_inertia = x,
-        VarId::PrimaryStiffness => p.vehicle.primary_stiffness = x,
-        VarId::PrimaryDamping => p.vehicle.primary_damping = x,
-        VarId::Wheelbase => p.vehicle.wheelbase = x,
-        VarId::SleeperSpacing => p.track.params.sleeper_spacing = x,
-        VarId::RailBendingStiffness => p.track.params.rail_bending_stiffness = x,
-        VarId::RailMass => p.track.params.rail_mass = x,
-        VarId::PadStiffness => p.track.params.pad_stiffness = x,
-        VarId::PadDamping => p.track.params.pad_damping = x,
-        VarId::SleeperMass => p.track.params.sleeper_mass = x,
-        VarId::BallastDamping => p.track.params.ballast_damping = x,
-        VarId::SoffitArea => p.track.params.soffit_area = x,
-        VarId::HertzConstant => p.vehicle.contact.hertz_constant = x,
-        VarId::IrregularityScale => p.track.irregularity_scale = x,
-        VarId::Law => p.law = LawKind::from_code(i)?,
-        VarId::FeedbackMode => {
-            p.track.feedback = match i {
-                0 => FeedbackMode::RailIrregularity,
-                1 => FeedbackMode::SleeperBallast,
-                _ => {
-                    return Err(Error::invalid(
-                        &var.name,
-                        i,
-                        "0 (rail irregularity) or 1 (sleeper-ballast interface)",
-                    ))
-                }
-            }
-        }
-        VarId::LawParam(k) => (table.laws[k].set)(&mut p.law_params, x),
-        VarId::TimeStep => p.solver.time_step = x,
-        VarId::ElementsPerBay => p.solver.elements_per_bay = i as usize,
-        VarId::RunInSleepers => p.solver.run_in_sleepers = i as usize,
-        VarId::RunOutSleepers => p.solver.run_out_sleepers = i as usize,
-        VarId::LeadIn => p.solver.lead_in = x,
-        VarId::LeadOut => p.solver.lead_out = x,
-        VarId::Window => p.solver.window = matches!(value, Value::Boolean(true)),
-        VarId::WindowAhead => p.solver.window_ahead = x,
-        VarId::WindowBehind => p.solver.window_behind = x,
-        VarId::MaxPassageWork => p.solver.max_passage_work = x,
-        VarId::ContinueAfterFailure => {
-            p.continue_after_failure = matches!(value, Value::Boolean(true))
-        }
-        VarId::SleeperStiffness(k) => p.track.stiffness[k] = x,
+        VarId::Param(r) => write_param(p, r, x),
         _ => {
             return Err(Error::invalid(
                 &var.name,
@@ -1261,10 +821,10 @@ mod tests {
         }
     }
 
-    fn read(table: &VarTable, model: &Model, v: &Variable) -> f64 {
+    fn read(model: &Model, v: &Variable) -> f64 {
         match v.ty {
-            VarType::Real => get_real(table, model, v.id),
-            VarType::Integer => get_integer(table, model, v.id) as f64,
+            VarType::Real => get_real(model, v.id),
+            VarType::Integer => get_integer(model, v.id) as f64,
             VarType::Boolean => get_boolean(model, v.id) as i32 as f64,
         }
     }
@@ -1280,7 +840,7 @@ mod tests {
             .filter(|v| v.settable_before_init())
             .collect();
         let base = Model::new(config.params.clone());
-        let before: Vec<f64> = settable.iter().map(|v| read(&table, &base, v)).collect();
+        let before: Vec<f64> = settable.iter().map(|v| read(&base, v)).collect();
         for (k, v) in settable.iter().enumerate() {
             let start = before[k];
             let x = other(v.range, start);
@@ -1291,9 +851,9 @@ mod tests {
                 VarType::Boolean => Value::Boolean(x != 0.0),
             };
             let mut m = Model::new(config.params.clone());
-            set(&table, &mut m, v, value).unwrap_or_else(|e| panic!("{}: {e}", v.name));
+            set(&mut m, v, value).unwrap_or_else(|e| panic!("{}: {e}", v.name));
             for (j, w) in settable.iter().enumerate() {
-                let got = read(&table, &m, w);
+                let got = read(&m, w);
                 let want = if j == k { x } else { before[j] };
                 assert_eq!(
                     got, want,

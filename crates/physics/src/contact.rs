@@ -3,13 +3,14 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::ensure_in_range;
+use crate::param;
+use crate::params::{check_all, ParamSpec, Range};
 use crate::Result;
 
 /// Contact parameters.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct ContactParams {
-    /// Hertz constant C in F = C·δ^1.5 [N/m^1.5]. FMU: `contact.hertzConstant`.
+    /// Hertz constant C in F = C·δ^1.5 [N/m^1.5].
     /// Default 8.7e10 N/m^1.5: the usual value for a ≈0.46 m radius wheel on a UIC60 rail
     /// head (PAPER-NOTES; the order of the constants used in VTI studies, e.g. Zhai's
     /// coupled-dynamics model).
@@ -25,8 +26,20 @@ impl Default for ContactParams {
 }
 
 impl ContactParams {
+    /// Every contact parameter (the FMU's `contact.*`).
+    pub const SPEC: &'static [ParamSpec<Self>] = &[param!(
+        "contact.hertzConstant",
+        "N/m1.5",
+        Range::Closed(1e8, 1e13),
+        "Hertz constant C of F = C*delta^1.5",
+        "8.7e10 N/m^1.5 for a ~0.46 m wheel on a UIC60 rail (contact module)",
+        |c| c.hertz_constant,
+        |c, x| c.hertz_constant = x
+    )];
+
+    /// Ranges from [`Self::SPEC`].
     pub fn validate(&self) -> Result<()> {
-        ensure_in_range("contact.hertzConstant", self.hertz_constant, 1e8, 1e13)
+        check_all(Self::SPEC, self)
     }
 
     /// Contact force [N] at compression δ [m].

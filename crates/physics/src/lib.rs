@@ -23,6 +23,7 @@
 pub mod contact;
 pub mod dynamics;
 pub mod model;
+pub mod params;
 pub mod settlement;
 pub mod track;
 pub mod vehicle;

@@ -57,6 +57,8 @@ use crate::dynamics::{
     Passage, PassageResult, PassageState, SleeperPeaks, SolverParams, WheelPeaks,
 };
 use crate::error::{ensure_non_negative, Error, Num};
+use crate::param;
+use crate::params::{check_all, ParamSpec, Range};
 use crate::settlement::{self, CycleLoad, LawKind, LawParams, SleeperState};
 use crate::track::Track;
 use crate::vehicle::VehicleParams;
@@ -148,7 +150,7 @@ pub struct ModelParams {
     pub law_params: LawParams,
     pub solver: SolverParams,
     /// After a track failure go on (the failure flagged in the outputs, failed sleepers held
-    /// at their level) instead of stopping. FMU: `failure.continueRun`.
+    /// at their level) instead of stopping.
     #[serde(default)]
     pub continue_after_failure: bool,
 }
@@ -159,6 +161,19 @@ impl ModelParams {
         self.track.stiffness.len()
     }
 
+    /// The model-wide parameters (`settlement.law` before the laws' constants,
+    /// `failure.continueRun` last in the FMU).
+    pub const SPEC: &'static [ParamSpec<Self>] = &[
+        param!("settlement.law", "1", Range::Int(0, 5),
+            "Settlement law: 0 external (sleeper[i].settlementIncrement inputs), 1 Guerin, 2 Sato, 3 Frohling, 4 semi-analytical (closed form per cycle), 5 semi-analytical (numerical integration of Eq. 8)",
+            "the packager's --law option (default 4, the paper's semi-analytical model)",
+            |p| p.law.code() as f64, |p, x| p.law = LawKind::from_code(x as i32).unwrap_or(p.law)),
+        param!("failure.continueRun", "", Range::Bool,
+            "After a track failure go on: the step returns fmi2OK, trackFailed is true, the failed sleepers are named in a Warning and their settlement is held (false: fmi2Discard and fmi2Terminated)",
+            "false: stop at a track failure, as FMI 2.0 masters expect (CONTRACT.md)",
+            |p| p.continue_after_failure as i32 as f64, |p, x| p.continue_after_failure = x != 0.0),
+    ];
+
     /// Every range and cross-check of the parts (track, vehicle, solver, laws), called
     /// before a run.
     pub fn validate(&self) -> Result<()> {
@@ -166,7 +181,7 @@ impl ModelParams {
         self.vehicle.validate()?;
         self.solver.validate()?;
         self.law_params.validate()?;
-        Ok(())
+        check_all(Self::SPEC, self)
     }
 }
 
@@ -344,6 +359,18 @@ impl Model {
     /// Set the (tunable) vehicle speed [m/s]. Before initialization it is an ordinary
     /// parameter; while running it takes effect from the next passage (at once when no step
     /// of the current passage has been taken yet).
+    /// Sets the tunable parameter `name` (a spec entry with `tunable`), also while running.
+    pub fn set_tunable(&mut self, name: &str, value: f64) -> Result<()> {
+        match name {
+            "vehicle.speed" => self.set_speed(value),
+            _ => Err(Error::invalid(
+                name,
+                value,
+                "a tunable parameter (vehicle.speed)",
+            )),
+        }
+    }
+
     pub fn set_speed(&mut self, speed: f64) -> Result<()> {
         crate::error::ensure_positive("vehicle.speed", speed)?;
         if self.running {

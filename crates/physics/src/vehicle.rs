@@ -14,27 +14,28 @@
 use serde::{Deserialize, Serialize};
 
 use crate::contact::ContactParams;
-use crate::error::ensure_in_range;
+use crate::param;
+use crate::params::{check_all, ParamSpec, Range};
 use crate::{Error, Result, GRAVITY};
 
 /// Vehicle parameters (one rail side: half a bogie, two wheels). SI units.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct VehicleParams {
-    /// Running speed [m/s]. FMU: `vehicle.speed`.
+    /// Running speed [m/s].
     pub speed: f64,
-    /// Mass per axle [kg]; static wheel load = axle_load·g/2. FMU: `vehicle.axleLoad`.
+    /// Mass per axle [kg]; static wheel load = axle_load·g/2.
     pub axle_load: f64,
-    /// Unsprung mass per wheelset [kg]; each modelled wheel carries half. FMU: `vehicle.unsprungMass`.
+    /// Unsprung mass per wheelset [kg]; each modelled wheel carries half.
     pub unsprung_mass: f64,
-    /// Half the bogie frame mass [kg]. FMU: `vehicle.bogieMass`.
+    /// Half the bogie frame mass [kg].
     pub bogie_mass: f64,
-    /// Half the bogie frame pitch inertia [kg·m²]. FMU: `vehicle.bogiePitchInertia`.
+    /// Half the bogie frame pitch inertia [kg·m²].
     pub bogie_pitch_inertia: f64,
-    /// Primary suspension stiffness per wheel [N/m]. FMU: `vehicle.primaryStiffness`.
+    /// Primary suspension stiffness per wheel [N/m].
     pub primary_stiffness: f64,
-    /// Primary suspension damping per wheel [N·s/m]. FMU: `vehicle.primaryDamping`.
+    /// Primary suspension damping per wheel [N·s/m].
     pub primary_damping: f64,
-    /// Distance between the two wheels [m]. FMU: `vehicle.wheelbase`.
+    /// Distance between the two wheels [m].
     pub wheelbase: f64,
     /// Wheel–rail contact.
     pub contact: ContactParams,
@@ -115,20 +116,52 @@ impl VehicleParams {
         2.0 * self.static_wheel_load() - GRAVITY * (self.bogie_mass + self.unsprung_mass)
     }
 
+    /// Every vehicle parameter (the FMU's `vehicle.*`, in value-reference order).
+    pub const SPEC: &'static [ParamSpec<Self>] = &[
+        ParamSpec {
+            name: "vehicle.speed",
+            unit: "m/s",
+            description: "Running speed; a change takes effect from the next passage",
+            default: None,
+            range: Range::Closed(0.1, 150.0),
+            tunable: true,
+            source: "Table 4 via the packaged vehicle preset (Class 91: 200 km/h; freight: 80 km/h)",
+            get: |v| v.speed,
+            set: |v, x| v.speed = x,
+        },
+        param!("vehicle.axleLoad", "kg", Range::Closed(1000.0, 50_000.0),
+            "Mass per axle; static wheel load is axleLoad*g/2",
+            "Table 4 via the packaged vehicle preset (Class 91: 20 t; freight: 22.5 t)",
+            |v| v.axle_load, |v, x| v.axle_load = x),
+        param!("vehicle.unsprungMass", "kg", Range::Closed(50.0, 10_000.0),
+            "Unsprung mass per wheelset; each modelled wheel carries half",
+            "Table 4 via the packaged vehicle preset (Class 91: 1300 kg; freight: 1350 kg)",
+            |v| v.unsprung_mass, |v, x| v.unsprung_mass = x),
+        param!("vehicle.bogieMass", "kg", Range::Closed(10.0, 20_000.0),
+            "Half the bogie frame mass",
+            "assumed typical bogie frame (vehicle module, docs/engine.md): Class 91 1300 kg, freight 650 kg",
+            |v| v.bogie_mass, |v, x| v.bogie_mass = x),
+        param!("vehicle.bogiePitchInertia", "kg.m2", Range::Closed(1.0, 100_000.0),
+            "Half the bogie frame pitch inertia",
+            "assumed: about m*(wb^2 + depth^2)/12 of the frame (vehicle module, docs/engine.md)",
+            |v| v.bogie_pitch_inertia, |v, x| v.bogie_pitch_inertia = x),
+        param!("vehicle.primaryStiffness", "N/m", Range::Closed(1e4, 1e9),
+            "Primary suspension stiffness per wheel",
+            "assumed typical primary suspension (vehicle module, docs/engine.md)",
+            |v| v.primary_stiffness, |v, x| v.primary_stiffness = x),
+        param!("vehicle.primaryDamping", "N.s/m", Range::Closed(0.0, 1e7),
+            "Primary suspension damping per wheel",
+            "assumed typical primary damping (vehicle module, docs/engine.md)",
+            |v| v.primary_damping, |v, x| v.primary_damping = x),
+        param!("vehicle.wheelbase", "m", Range::Closed(0.5, 20.0),
+            "Distance between the two wheels",
+            "assumed typical bogie wheelbase: locomotive 3.35 m, Y25 freight 1.8 m (vehicle module)",
+            |v| v.wheelbase, |v, x| v.wheelbase = x),
+    ];
+
+    /// Ranges from [`Self::SPEC`], then the cross-check of axle load against the masses.
     pub fn validate(&self) -> Result<()> {
-        ensure_in_range("vehicle.speed", self.speed, 0.1, 150.0)?;
-        ensure_in_range("vehicle.axleLoad", self.axle_load, 1000.0, 50_000.0)?;
-        ensure_in_range("vehicle.unsprungMass", self.unsprung_mass, 50.0, 10_000.0)?;
-        ensure_in_range("vehicle.bogieMass", self.bogie_mass, 10.0, 20_000.0)?;
-        ensure_in_range(
-            "vehicle.bogiePitchInertia",
-            self.bogie_pitch_inertia,
-            1.0,
-            100_000.0,
-        )?;
-        ensure_in_range("vehicle.primaryStiffness", self.primary_stiffness, 1e4, 1e9)?;
-        ensure_in_range("vehicle.primaryDamping", self.primary_damping, 0.0, 1e7)?;
-        ensure_in_range("vehicle.wheelbase", self.wheelbase, 0.5, 20.0)?;
+        check_all(Self::SPEC, self)?;
         self.contact.validate()?;
         if self.body_force() <= 0.0 {
             return Err(Error::invalid(

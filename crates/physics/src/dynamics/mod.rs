@@ -40,7 +40,7 @@
 //!   is always the same `n_steps` steps however a caller slices time.
 //! * [`Passage::step`] advances one internal step and updates the running peaks.
 //! * Forces reported are due to the vehicle only (track self-weight excluded).
-//! * Measured sleepers are indexed 0..n_measured; run-in/run-out sleepers are internal.
+//! * Measured sleepers are indexed 0.n_measured; run-in/run-out sleepers are internal.
 //! * At t = 0 the leading wheel is `lead_in` metres before the first measured sleeper; at the
 //!   end the trailing wheel is `lead_out` metres past the last one.
 
@@ -53,8 +53,9 @@ use serde::{Deserialize, Serialize};
 
 pub use passage::{Passage, PassageWork};
 
-use crate::error::ensure_in_range;
-use crate::{Error, Result};
+use crate::param;
+use crate::params::{check_all, ParamSpec, Range};
+use crate::Result;
 
 /// Numerical settings of the VTI integration. Defaults from the convergence study in
 /// docs/engine.md (`tests/engine_convergence.rs` re-checks them).
@@ -62,30 +63,30 @@ use crate::{Error, Result};
 #[serde(default)]
 pub struct SolverParams {
     /// Target time step [s]; the actual dt is passage_duration / n_steps,
-    /// n_steps = ceil(duration / time_step). FMU: `solver.timeStep`.
+    /// n_steps = ceil(duration / time_step).
     pub time_step: f64,
-    /// Rail beam elements per sleeper bay [1]. FMU: `solver.elementsPerBay`.
+    /// Rail beam elements per sleeper bay [1].
     pub elements_per_bay: usize,
-    /// Extra sleepers before the first measured sleeper [1]. FMU: `solver.runInSleepers`.
+    /// Extra sleepers before the first measured sleeper [1].
     pub run_in_sleepers: usize,
-    /// Extra sleepers after the last measured sleeper [1]. FMU: `solver.runOutSleepers`.
+    /// Extra sleepers after the last measured sleeper [1].
     pub run_out_sleepers: usize,
     /// Distance of the leading wheel before the first measured sleeper at t = 0 [m].
-    /// FMU: `solver.leadIn`.
+    ///.
     pub lead_in: f64,
     /// Distance of the trailing wheel past the last measured sleeper at the end [m].
-    /// FMU: `solver.leadOut`.
+    ///.
     pub lead_out: f64,
     /// Integrate only a window travelling with the vehicle (false: the whole track).
-    /// FMU: `solver.window`.
+    ///.
     pub window: bool,
-    /// Window length ahead of the leading wheel [m]. FMU: `solver.windowAhead`.
+    /// Window length ahead of the leading wheel [m].
     pub window_ahead: f64,
-    /// Window length behind the trailing wheel [m]. FMU: `solver.windowBehind`.
+    /// Window length behind the trailing wheel [m].
     pub window_behind: f64,
     /// Most work one passage may take, in DOF-steps (internal steps × DOFs integrated per
     /// step, [`Passage::work_estimate`]); parameters above it are refused before anything is
-    /// built. FMU: `solver.maxPassageWork`.
+    /// built.
     pub max_passage_work: f64,
 }
 
@@ -111,36 +112,49 @@ impl Default for SolverParams {
     }
 }
 
+const SRC_SOLVER: &str =
+    "the engine's defaults from its convergence study (dynamics module, docs/engine.md)";
+
 impl SolverParams {
+    /// Every numerical setting (the FMU's `solver.*`, in value-reference order but for
+    /// `solver.maxPassageWork`, which the FMU lists after its outputs).
+    pub const SPEC: &'static [ParamSpec<Self>] = &[
+        param!("solver.timeStep", "s", Range::Closed(1e-7, 1e-2),
+            "Target time step; the actual dt is passageDuration/ceil(passageDuration/timeStep)",
+            SRC_SOLVER, |s| s.time_step, |s, x| s.time_step = x),
+        param!("solver.elementsPerBay", "1", Range::Int(1, 64),
+            "Rail beam elements per sleeper bay",
+            SRC_SOLVER, |s| s.elements_per_bay as f64, |s, x| s.elements_per_bay = x as usize),
+        param!("solver.runInSleepers", "1", Range::Int(2, 10_000),
+            "Extra sleepers before the first measured sleeper",
+            SRC_SOLVER, |s| s.run_in_sleepers as f64, |s, x| s.run_in_sleepers = x as usize),
+        param!("solver.runOutSleepers", "1", Range::Int(2, 10_000),
+            "Extra sleepers after the last measured sleeper",
+            SRC_SOLVER, |s| s.run_out_sleepers as f64, |s, x| s.run_out_sleepers = x as usize),
+        param!("solver.leadIn", "m", Range::Closed(0.0, 1000.0),
+            "Distance of the leading wheel before the first measured sleeper at the start of a passage",
+            SRC_SOLVER, |s| s.lead_in, |s, x| s.lead_in = x),
+        param!("solver.leadOut", "m", Range::Closed(0.0, 1000.0),
+            "Distance of the trailing wheel past the last measured sleeper at the end of a passage",
+            SRC_SOLVER, |s| s.lead_out, |s, x| s.lead_out = x),
+        param!("solver.window", "", Range::Bool,
+            "Integrate only a window of track travelling with the vehicle (false: the whole track)",
+            SRC_SOLVER, |s| s.window as i32 as f64, |s, x| s.window = x != 0.0),
+        param!("solver.windowAhead", "m", Range::Closed(1.0, 1000.0),
+            "Window length ahead of the leading wheel",
+            SRC_SOLVER, |s| s.window_ahead, |s, x| s.window_ahead = x),
+        param!("solver.windowBehind", "m", Range::Closed(1.0, 1000.0),
+            "Window length behind the trailing wheel",
+            SRC_SOLVER, |s| s.window_behind, |s, x| s.window_behind = x),
+        param!("solver.maxPassageWork", "1", Range::Closed(1e6, 1e16),
+            "Most work one passage may take, in DOF-steps (internal steps per passage x track DOFs integrated per step); parameters estimated above it are refused at fmi2ExitInitializationMode with the estimate",
+            "2e9: about 26 s at the 12.9 ns per DOF-step measured for case study 1 (README), about a minute on a machine half as fast (dynamics module)",
+            |s| s.max_passage_work, |s, x| s.max_passage_work = x),
+    ];
+
+    /// Ranges from [`Self::SPEC`].
     pub fn validate(&self) -> Result<()> {
-        ensure_in_range("solver.timeStep", self.time_step, 1e-7, 1e-2)?;
-        if !(1..=64).contains(&self.elements_per_bay) {
-            return Err(Error::invalid(
-                "solver.elementsPerBay",
-                self.elements_per_bay,
-                "an integer in [1, 64]",
-            ));
-        }
-        if !(2..=10_000).contains(&self.run_in_sleepers) {
-            return Err(Error::invalid(
-                "solver.runInSleepers",
-                self.run_in_sleepers,
-                "an integer in [2, 10000]",
-            ));
-        }
-        if !(2..=10_000).contains(&self.run_out_sleepers) {
-            return Err(Error::invalid(
-                "solver.runOutSleepers",
-                self.run_out_sleepers,
-                "an integer in [2, 10000]",
-            ));
-        }
-        ensure_in_range("solver.leadIn", self.lead_in, 0.0, 1000.0)?;
-        ensure_in_range("solver.leadOut", self.lead_out, 0.0, 1000.0)?;
-        ensure_in_range("solver.windowAhead", self.window_ahead, 1.0, 1000.0)?;
-        ensure_in_range("solver.windowBehind", self.window_behind, 1.0, 1000.0)?;
-        ensure_in_range("solver.maxPassageWork", self.max_passage_work, 1e6, 1e16)?;
-        Ok(())
+        check_all(Self::SPEC, self)
     }
 }
 

@@ -25,6 +25,7 @@ pub mod semi_analytical;
 
 use serde::{Deserialize, Serialize};
 
+use crate::params::{self, ParamSpec, Range};
 use crate::{Error, Result};
 
 pub use frohling::{FrohlingForm, FrohlingParams, RangePolicy};
@@ -143,9 +144,7 @@ impl LawParams {
     /// Checks every constant against its range in [`law_parameters`], and the relations
     /// between them (σt0 < σu; stiffnessMin < stiffnessMax).
     pub fn validate(&self) -> Result<()> {
-        for spec in law_parameters() {
-            spec.check((spec.get)(self))?;
-        }
+        params::check_all(law_parameters(), self)?;
         self.check_relations(None)
     }
 
@@ -208,79 +207,8 @@ fn unknown(name: &str) -> Error {
     )
 }
 
-/// Description of one law constant, for variable tables and documentation.
-#[derive(Debug, Clone, Copy)]
-pub struct LawParamSpec {
-    /// FMU-style dotted name, e.g. `settlement.semi.sigmaU`.
-    pub name: &'static str,
-    /// Unit as the FMU shows it (SI; "1" for numbers, including the empirical constants
-    /// whose published units are stated in the description).
-    pub unit: &'static str,
-    pub description: &'static str,
-    /// Default (equal to the value in `LawParams::default()`).
-    pub default: f64,
-    /// Allowed range; `min_exclusive`/`max_exclusive` make an end open.
-    pub min: f64,
-    pub max: f64,
-    pub min_exclusive: bool,
-    pub max_exclusive: bool,
-    /// An Integer (FMI) variable: the value must be a whole number (codes, counts).
-    pub integer: bool,
-    /// Where the default comes from.
-    pub source: &'static str,
-    pub get: fn(&LawParams) -> f64,
-    pub set: fn(&mut LawParams, f64),
-}
-
-impl LawParamSpec {
-    /// The allowed values in words (used in error messages).
-    pub fn expected(&self) -> String {
-        let lo = if self.min == f64::NEG_INFINITY {
-            "(-inf".to_string()
-        } else {
-            format!("{}{}", if self.min_exclusive { "(" } else { "[" }, self.min)
-        };
-        let hi = if self.max == f64::INFINITY {
-            "inf)".to_string()
-        } else {
-            format!("{}{}", self.max, if self.max_exclusive { ")" } else { "]" })
-        };
-        let kind = if self.integer {
-            "an integer"
-        } else {
-            "a finite number"
-        };
-        format!("{kind} in {lo}, {hi} ({})", self.unit)
-    }
-
-    /// Ok if `value` is allowed.
-    pub fn check(&self, value: f64) -> Result<()> {
-        let ok = value.is_finite()
-            && (if self.min_exclusive {
-                value > self.min
-            } else {
-                value >= self.min
-            })
-            && (if self.max_exclusive {
-                value < self.max
-            } else {
-                value <= self.max
-            })
-            && (!self.integer || value.fract() == 0.0);
-        if ok {
-            Ok(())
-        } else {
-            Err(Error::invalid(self.name, value, self.expected()))
-        }
-    }
-
-    /// Checks `value`, then sets it.
-    pub fn set_checked(&self, params: &mut LawParams, value: f64) -> Result<()> {
-        self.check(value)?;
-        (self.set)(params, value);
-        Ok(())
-    }
-}
+/// One law constant: the generic parameter entry over [`LawParams`].
+pub type LawParamSpec = ParamSpec<LawParams>;
 
 const INF: f64 = f64::INFINITY;
 
@@ -290,12 +218,18 @@ macro_rules! spec {
             name: $name,
             unit: $unit,
             description: $desc,
-            default: $def,
-            min: $min,
-            max: $max,
-            min_exclusive: $minx,
-            max_exclusive: $maxx,
-            integer: $int,
+            default: Some($def),
+            range: if $int {
+                Range::Int($min as i32, $max as i32)
+            } else {
+                Range::Interval {
+                    lo: $min,
+                    hi: $max,
+                    lo_open: $minx,
+                    hi_open: $maxx,
+                }
+            },
+            tunable: false,
             source: $src,
             get: $get,
             set: $set,
@@ -403,12 +337,9 @@ static LAW_PARAMETERS: &[LawParamSpec] = &[
         name: "settlement.semi.incrementsPerCycle",
         unit: "1",
         description: "trapezium-rule increments on the loading half σ1 → σ2 of a cycle for law 5 (unloading is elastic)",
-        default: 20.0,
-        min: 1.0,
-        max: 1_000_000.0,
-        min_exclusive: false,
-        max_exclusive: false,
-        integer: true,
+        default: Some(20.0),
+        range: Range::Int(1, 1_000_000),
+        tunable: false,
         source: "paper Section 3 (\"using 20 increments\"; on loading, which reproduces its ~5 % difference)",
         get: |p| p.semi.increments_per_cycle as f64,
         set: |p, v| p.semi.increments_per_cycle = v as u32,
@@ -422,7 +353,7 @@ pub fn law_parameters() -> &'static [LawParamSpec] {
 
 /// The spec named `name`.
 pub fn find_parameter(name: &str) -> Option<&'static LawParamSpec> {
-    LAW_PARAMETERS.iter().find(|s| s.name == name)
+    params::find(LAW_PARAMETERS, name)
 }
 
 fn check_load(name: &str, v: f64) -> Result<()> {

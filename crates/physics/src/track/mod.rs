@@ -14,7 +14,9 @@ use serde::{Deserialize, Serialize};
 
 pub use irregularity::{FraClass, Irregularity, SyntheticSpec};
 
-use crate::error::{ensure_non_negative, ensure_positive};
+use crate::error::ensure_positive;
+use crate::param;
+use crate::params::{check_all, ParamSpec, Range};
 use crate::{Error, Result};
 
 /// Track superstructure parameters (one rail, per rail seat). SI units.
@@ -34,21 +36,21 @@ use crate::{Error, Result};
 /// | `soffit_area` | 0.7125 m² | G44 sleeper, 2.5 m long × 0.285 m wide at the base (full soffit; Eq. 14 uses As/2 per rail) |
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct TrackParams {
-    /// Distance between sleepers [m]. FMU: `track.sleeperSpacing`.
+    /// Distance between sleepers [m].
     pub sleeper_spacing: f64,
-    /// E·I of one rail [N·m²]. FMU: `track.railBendingStiffness`.
+    /// E·I of one rail [N·m²].
     pub rail_bending_stiffness: f64,
-    /// Mass of one rail per length [kg/m]. FMU: `track.railMass`.
+    /// Mass of one rail per length [kg/m].
     pub rail_mass: f64,
-    /// Rail pad stiffness per rail seat [N/m]. FMU: `track.padStiffness`.
+    /// Rail pad stiffness per rail seat [N/m].
     pub pad_stiffness: f64,
-    /// Rail pad damping per rail seat [N·s/m]. FMU: `track.padDamping`.
+    /// Rail pad damping per rail seat [N·s/m].
     pub pad_damping: f64,
-    /// Half a sleeper (one rail seat) [kg]. FMU: `track.sleeperMass`.
+    /// Half a sleeper (one rail seat) [kg].
     pub sleeper_mass: f64,
-    /// Trackbed (ballast) damping per sleeper end [N·s/m]. FMU: `track.ballastDamping`.
+    /// Trackbed (ballast) damping per sleeper end [N·s/m].
     pub ballast_damping: f64,
-    /// Soffit area of a whole sleeper, As of Eq. 14 [m²]. FMU: `track.soffitArea`.
+    /// Soffit area of a whole sleeper, As of Eq. 14 [m²].
     /// The semi-analytical law is very sensitive to it (PAPER-NOTES): σ = Fb/(As/2).
     pub soffit_area: f64,
 }
@@ -69,23 +71,46 @@ impl Default for TrackParams {
 }
 
 impl TrackParams {
-    /// Physical ranges; the error names the FMU-style variable.
+    /// Every superstructure parameter (the FMU's `track.*` but the track's own
+    /// [`Track::SPEC`]), in value-reference order.
+    pub const SPEC: &'static [ParamSpec<Self>] = &[
+        param!("track.sleeperSpacing", "m", Range::Closed(0.3, 1.2),
+            "Distance between sleepers",
+            "usual UK/European concrete-sleeper spacing, 0.6-0.65 m (track module)",
+            |t| t.sleeper_spacing, |t, x| t.sleeper_spacing = x),
+        param!("track.railBendingStiffness", "N.m2", Range::Closed(1e5, 1e8),
+            "E*I of one rail",
+            "UIC60 (60E1) rail: E = 210 GPa, I = 3.04e-5 m^4 (EN 13674-1)",
+            |t| t.rail_bending_stiffness, |t, x| t.rail_bending_stiffness = x),
+        param!("track.railMass", "kg/m", Range::Closed(10.0, 200.0),
+            "Mass of one rail per length",
+            "UIC60 (60E1) rail, 60.3 kg/m (EN 13674-1)",
+            |t| t.rail_mass, |t, x| t.rail_mass = x),
+        param!("track.padStiffness", "N/m", Range::Closed(1e6, 1e11),
+            "Rail pad stiffness per rail seat",
+            "assumed medium-stiff studded pad, inside the 100-1000 MN/m used in VTI studies (track module)",
+            |t| t.pad_stiffness, |t, x| t.pad_stiffness = x),
+        param!("track.padDamping", "N.s/m", Range::Closed(0.0, 1e7),
+            "Rail pad damping per rail seat",
+            "assumed typical (tens of kN.s/m are usual in VTI models; track module)",
+            |t| t.pad_damping, |t, x| t.pad_damping = x),
+        param!("track.sleeperMass", "kg", Range::Closed(1.0, 2000.0),
+            "Half a sleeper (one rail seat)",
+            "half of a ~290 kg UK G44 concrete sleeper (track module)",
+            |t| t.sleeper_mass, |t, x| t.sleeper_mass = x),
+        param!("track.ballastDamping", "N.s/m", Range::Closed(0.0, 1e7),
+            "Trackbed (ballast) damping per sleeper end",
+            "assumed typical per sleeper end (tens of kN.s/m; track module)",
+            |t| t.ballast_damping, |t, x| t.ballast_damping = x),
+        param!("track.soffitArea", "m2", Range::Closed(0.01, 5.0),
+            "Soffit area of a whole sleeper, As of Eq. 14 (stress = force/(As/2))",
+            "G44 sleeper, 2.5 m x 0.285 m at the base (track module)",
+            |t| t.soffit_area, |t, x| t.soffit_area = x),
+    ];
+
+    /// Ranges from [`Self::SPEC`].
     pub fn validate(&self) -> Result<()> {
-        in_range("track.sleeperSpacing", self.sleeper_spacing, 0.3, 1.2)?;
-        in_range(
-            "track.railBendingStiffness",
-            self.rail_bending_stiffness,
-            1e5,
-            1e8,
-        )?;
-        in_range("track.railMass", self.rail_mass, 10.0, 200.0)?;
-        in_range("track.padStiffness", self.pad_stiffness, 1e6, 1e11)?;
-        ensure_non_negative("track.padDamping", self.pad_damping)?;
-        in_range("track.padDamping", self.pad_damping, 0.0, 1e7)?;
-        in_range("track.sleeperMass", self.sleeper_mass, 1.0, 2000.0)?;
-        in_range("track.ballastDamping", self.ballast_damping, 0.0, 1e7)?;
-        in_range("track.soffitArea", self.soffit_area, 0.01, 5.0)?;
-        Ok(())
+        check_all(Self::SPEC, self)
     }
 
     /// Rail pad and trackbed in series [N/m] (the equivalent discrete support stiffness).
@@ -94,17 +119,17 @@ impl TrackParams {
     }
 }
 
-fn in_range(name: &str, v: f64, lo: f64, hi: f64) -> Result<()> {
-    if v.is_finite() && v >= lo && v <= hi {
-        Ok(())
-    } else {
-        Err(Error::invalid(
-            name,
-            v,
-            format!("a finite number in [{lo:e}, {hi:e}]"),
-        ))
-    }
-}
+/// The trackbed stiffness under one sleeper end, `sleeper[i].stiffness` (one entry per
+/// measured sleeper; the accessors read and write that sleeper's value).
+pub const SLEEPER_STIFFNESS: ParamSpec<f64> = param!(
+    "sleeper[i].stiffness",
+    "N/m",
+    Range::Closed(1e5, 1e10),
+    "Trackbed (ballast) stiffness under this sleeper end",
+    "the packaged track file (resources/track/), see data/tracks/README.md",
+    |k| *k,
+    |k, x| *k = x
+);
 
 /// How the sleepers' settlement enters the dynamics.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -121,16 +146,37 @@ pub enum FeedbackMode {
     SleeperBallast,
 }
 
+impl FeedbackMode {
+    /// Code as in `track.feedbackMode` (0 rail irregularity, 1 sleeper-ballast interface).
+    pub fn code(self) -> i32 {
+        match self {
+            FeedbackMode::RailIrregularity => 0,
+            FeedbackMode::SleeperBallast => 1,
+        }
+    }
+
+    /// The mode of a code (anything but 1 is the paper's rail irregularity; callers check
+    /// the range first).
+    pub fn from_code(code: i32) -> Self {
+        if code == 1 {
+            FeedbackMode::SleeperBallast
+        } else {
+            FeedbackMode::RailIrregularity
+        }
+    }
+}
+
 /// A track: parameters, the measured sleepers' trackbed stiffness, the initial irregularity.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct Track {
     pub params: TrackParams,
-    /// Trackbed stiffness under each measured sleeper end [N/m]. FMU: `sleeper[i].stiffness`.
+    /// Trackbed stiffness under each measured sleeper end [N/m] (range
+    /// [`SLEEPER_STIFFNESS`]).
     pub stiffness: Vec<f64>,
     /// Initial vertical rail irregularity (downwards positive), before scaling.
     pub irregularity: Irregularity,
     /// Multiplies [`Track::irregularity`] [1]: 1 as packaged, 0 = perfectly smooth rail.
-    /// FMU: `track.irregularityScale`. Settlement feedback is not affected.
+    /// Settlement feedback is not affected.
     pub irregularity_scale: f64,
     /// How settlement is fed back into the dynamics.
     pub feedback: FeedbackMode,
@@ -213,6 +259,20 @@ impl Track {
         }
     }
 
+    /// The track's own parameters (besides [`TrackParams::SPEC`] and the per-sleeper
+    /// [`SLEEPER_STIFFNESS`]), in value-reference order.
+    pub const SPEC: &'static [ParamSpec<Self>] = &[
+        param!("track.irregularityScale", "1", Range::Closed(0.0, 100.0),
+            "Multiplies the track's initial vertical rail irregularity (1 as packaged, 0 a perfectly smooth rail); settlement feedback is unaffected",
+            "1: the packaged irregularity unscaled (track module: synthetic FRA class 6 profile unless the track file gives one)",
+            |t| t.irregularity_scale, |t, x| t.irregularity_scale = x),
+        param!("track.feedbackMode", "1", Range::Int(0, 1),
+            "How settlement enters the dynamics: 0 as rail irregularity (the paper, Section 5.1), 1 at the sleeper-ballast interface (the trackbed spring's base moves down and takes no tension, so a sleeper can hang over a void; past the paper, its Section 6)",
+            "0: the paper's approach (track module)",
+            |t| t.feedback.code() as f64, |t, x| t.feedback = FeedbackMode::from_code(x as i32)),
+    ];
+
+    /// Ranges from the specs, the sleeper count and the irregularity's samples.
     pub fn validate(&self) -> Result<()> {
         self.params.validate()?;
         if self.stiffness.len() < 2 {
@@ -230,7 +290,7 @@ impl Track {
             ));
         }
         for (i, &k) in self.stiffness.iter().enumerate() {
-            if !(k.is_finite() && (1e5..=1e10).contains(&k)) {
+            if !SLEEPER_STIFFNESS.range.accepts(k) {
                 return Err(Error::invalid(
                     format!("sleeper[{}].stiffness", i + 1),
                     k,
@@ -238,13 +298,7 @@ impl Track {
                 ));
             }
         }
-        ensure_non_negative("track.irregularityScale", self.irregularity_scale)?;
-        in_range(
-            "track.irregularityScale",
-            self.irregularity_scale,
-            0.0,
-            100.0,
-        )?;
+        check_all(Self::SPEC, self)?;
         if !self.irregularity.values.iter().all(|v| v.is_finite()) {
             return Err(Error::invalid(
                 "track.irregularity",
