@@ -1,7 +1,11 @@
 //! Bad input gives an error naming the FMU-style variable and the accepted range.
 
+use tracksettle::contact::ContactParams;
 use tracksettle::dynamics::{Passage, SolverParams};
-use tracksettle::track::{Track, TrackParams};
+use tracksettle::model::ModelParams;
+use tracksettle::params::{ParamSpec, Range};
+use tracksettle::settlement::{law_parameters, LawKind, LawParams};
+use tracksettle::track::{Track, TrackParams, SLEEPER_STIFFNESS};
 use tracksettle::vehicle::{VehicleParams, VehiclePreset};
 use tracksettle::Error;
 
@@ -173,4 +177,113 @@ fn bad_solver_values_are_named() {
         p.step().is_err(),
         "stepping past the end of a passage must be refused"
     );
+}
+
+/// Values just outside `range` (and NaN), as the accessors take them.
+fn outside(range: Range) -> Vec<f64> {
+    let mut v = vec![f64::NAN];
+    match range {
+        Range::Closed(lo, hi) => {
+            v.extend([lo - lo.abs().max(1.0) * 1e-3, hi + hi.abs().max(1.0) * 1e-3])
+        }
+        Range::Int(lo, hi) => v.extend([lo as f64 - 1.0, hi as f64 + 1.0, lo as f64 + 0.5]),
+        Range::Interval {
+            lo,
+            hi,
+            lo_open,
+            hi_open,
+        } => {
+            if lo.is_finite() {
+                v.push(if lo_open {
+                    lo
+                } else {
+                    lo - lo.abs().max(1.0) * 1e-3
+                });
+            }
+            if hi.is_finite() {
+                v.push(if hi_open {
+                    hi
+                } else {
+                    hi + hi.abs().max(1.0) * 1e-3
+                });
+            }
+        }
+        Range::Bool => v.extend([0.5, 2.0]),
+        other => panic!("a parameter with range {other:?}"),
+    }
+    v
+}
+
+/// Every entry of `spec`: its default `part` passes `validate`, each value outside the
+/// entry's range makes `validate` fail naming the entry, with the spec's own words for the
+/// range (so validate() takes every single-value range from the spec).
+fn spec_drives_validate<P: Clone>(
+    spec: &[ParamSpec<P>],
+    part: &P,
+    validate: impl Fn(&P) -> tracksettle::Result<()>,
+) {
+    validate(part).unwrap();
+    assert!(!spec.is_empty());
+    for s in spec {
+        let mut checked = 0;
+        for bad in outside(s.range) {
+            let mut p = part.clone();
+            (s.set)(&mut p, bad);
+            if (s.get)(&p).to_bits() != bad.to_bits() {
+                // An Integer or Boolean field cannot hold the value: the FMU's range check
+                // refuses it before the accessor (tests/hardening_inputs.rs).
+                continue;
+            }
+            match validate(&p).unwrap_err() {
+                Error::InvalidParameter { name, expected, .. } => {
+                    assert_eq!(name, s.name, "{bad}");
+                    assert_eq!(expected, s.expected(), "{}", s.name);
+                }
+                other => panic!("{}: {other:?}", s.name),
+            }
+            checked += 1;
+        }
+        // A Real field holds every value tried (enum codes, counts and flags may not).
+        assert!(
+            checked > 0 || matches!(s.range, Range::Int(..) | Range::Bool),
+            "{}",
+            s.name
+        );
+    }
+}
+
+#[test]
+fn every_single_value_range_comes_from_the_spec() {
+    let class91 = VehicleParams::preset(VehiclePreset::Class91);
+    spec_drives_validate(VehicleParams::SPEC, &class91, VehicleParams::validate);
+    spec_drives_validate(
+        ContactParams::SPEC,
+        &class91.contact,
+        ContactParams::validate,
+    );
+    spec_drives_validate(
+        TrackParams::SPEC,
+        &TrackParams::default(),
+        TrackParams::validate,
+    );
+    spec_drives_validate(Track::SPEC, &Track::case1(), Track::validate);
+    spec_drives_validate(
+        SolverParams::SPEC,
+        &SolverParams::default(),
+        SolverParams::validate,
+    );
+    spec_drives_validate(law_parameters(), &LawParams::default(), LawParams::validate);
+    let model = ModelParams {
+        vehicle: class91,
+        track: Track::case1(),
+        law: LawKind::SemiAnalyticalClosed,
+        law_params: LawParams::default(),
+        solver: SolverParams::default(),
+        continue_after_failure: false,
+    };
+    spec_drives_validate(ModelParams::SPEC, &model, ModelParams::validate);
+    // The entry of a sleeper's stiffness, one per measured sleeper.
+    let mut t = Track::case1();
+    t.stiffness[3] = SLEEPER_STIFFNESS.range.bounds().1.unwrap() * 1.01;
+    assert_eq!(name_of(t.validate().unwrap_err()), "sleeper[4].stiffness");
 }

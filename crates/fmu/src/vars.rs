@@ -863,4 +863,85 @@ mod tests {
             }
         }
     }
+
+    /// After two passages every variable reads a value of its own type, every Real is
+    /// finite, parameters read their start values, and the outputs that can be computed
+    /// independently from others agree with them.
+    #[test]
+    fn every_variable_reads_its_own_type_and_a_consistent_value() {
+        let (config, _) = config_for("case1", "class91", 4, None).unwrap();
+        let table = config.table();
+        let mut m = Model::new(config.params.clone());
+        m.initialize(0.0).unwrap();
+        let duration = m.passage_duration().unwrap();
+        m.advance_to(2.0 * duration).unwrap();
+        for v in &table.vars {
+            let got = get(&m, v.id);
+            match (v.ty, got) {
+                (VarType::Real, Value::Real(x)) => assert!(x.is_finite(), "{} = {x}", v.name),
+                (VarType::Integer, Value::Integer(_)) | (VarType::Boolean, Value::Boolean(_)) => {}
+                _ => panic!("{} ({:?}) reads {got:?}", v.name, v.ty),
+            }
+            if matches!(v.id, VarId::Param(_)) {
+                assert_eq!(Some(got), v.start, "{}", v.name);
+            }
+        }
+        let real = |name: &str| get_real(&m, table.by_name(name).unwrap().id);
+        let int = |name: &str| get_integer(&m, table.by_name(name).unwrap().id);
+        let each = |field: &str| -> Vec<Value> {
+            (1..=table.n_sleepers)
+                .map(|i| {
+                    get(
+                        &m,
+                        table.by_name(&format!("sleeper[{i}].{field}")).unwrap().id,
+                    )
+                })
+                .collect()
+        };
+        let reals = |field: &str| -> Vec<f64> {
+            each(field)
+                .into_iter()
+                .map(|v| match v {
+                    Value::Real(x) => x,
+                    other => panic!("{field}: {other:?}"),
+                })
+                .collect()
+        };
+        let count = |field: &str| {
+            each(field)
+                .iter()
+                .filter(|v| **v == Value::Boolean(true))
+                .count()
+        };
+        assert_eq!(int("passages"), 2);
+        assert_eq!(real("cycles"), 2.0 * real("cyclesPerPassage"));
+        assert_eq!(real("passageDuration"), duration);
+        let settlement = reals("settlement");
+        let n = settlement.len() as f64;
+        let mean = settlement.iter().sum::<f64>() / n;
+        assert!(mean > 0.0);
+        assert!((real("settlementMean") - mean).abs() <= 1e-12 * mean);
+        assert_eq!(
+            real("settlementMax"),
+            settlement.iter().cloned().fold(0.0, f64::max)
+        );
+        let var = settlement.iter().map(|s| (s - mean).powi(2)).sum::<f64>() / n;
+        assert!((real("settlementStd") - var.sqrt()).abs() <= 1e-9 * var.sqrt());
+        assert_eq!(int("failedSleepers") as usize, count("failed"));
+        assert_eq!(int("outOfRangeSleepers") as usize, count("outOfRange"));
+        // Eq. 14: stress = force/(As/2), peak for peak.
+        let half_area = 0.5 * real("track.soffitArea");
+        for (f, s) in reals("forcePeak").iter().zip(reals("stressPeak")) {
+            assert!(*f > 0.0);
+            assert!((s - f / half_area).abs() <= 1e-9 * s, "{s} vs {f}");
+        }
+        for j in 1..=2 {
+            let (lo, hi) = (
+                real(&format!("wheel[{j}].contactForceMin")),
+                real(&format!("wheel[{j}].contactForcePeak")),
+            );
+            assert!(0.0 <= lo && lo < hi, "wheel {j}: {lo} {hi}");
+        }
+        assert!(reals("deflectionPeak").iter().all(|d| *d > 0.0));
+    }
 }
