@@ -41,6 +41,20 @@ pub struct VehicleParams {
     pub contact: ContactParams,
 }
 
+/// The running speed, `vehicle.speed`: the one tunable parameter (the engine checks a
+/// speed change and a restored passage against its range too).
+pub const SPEED: ParamSpec<VehicleParams> = ParamSpec {
+    name: "vehicle.speed",
+    unit: "m/s",
+    description: "Running speed; a change takes effect from the next passage",
+    default: None,
+    range: Range::Closed(0.1, 150.0),
+    tunable: true,
+    source: "Table 4 via the packaged vehicle preset (Class 91: 200 km/h; freight: 80 km/h)",
+    get: |v| v.speed,
+    set: |v, x| v.speed = x,
+};
+
 /// The presets of Table 4.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum VehiclePreset {
@@ -118,17 +132,7 @@ impl VehicleParams {
 
     /// Every vehicle parameter (the FMU's `vehicle.*`, in value-reference order).
     pub const SPEC: &'static [ParamSpec<Self>] = &[
-        ParamSpec {
-            name: "vehicle.speed",
-            unit: "m/s",
-            description: "Running speed; a change takes effect from the next passage",
-            default: None,
-            range: Range::Closed(0.1, 150.0),
-            tunable: true,
-            source: "Table 4 via the packaged vehicle preset (Class 91: 200 km/h; freight: 80 km/h)",
-            get: |v| v.speed,
-            set: |v, x| v.speed = x,
-        },
+        SPEED,
         param!("vehicle.axleLoad", "kg", Range::Closed(1000.0, 50_000.0),
             "Mass per axle; static wheel load is axleLoad*g/2",
             "Table 4 via the packaged vehicle preset (Class 91: 20 t; freight: 22.5 t)",

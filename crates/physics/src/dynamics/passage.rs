@@ -5,7 +5,7 @@ use super::{HistorySample, PassageResult, PassageState, SleeperPeaks, SolverPara
 use crate::contact::{hertz_force, hertz_slope};
 use crate::track::irregularity::catmull_rom;
 use crate::track::{beam, FeedbackMode, Track};
-use crate::vehicle::VehicleParams;
+use crate::vehicle::{VehicleParams, SPEED};
 use crate::{Error, Result, GRAVITY};
 
 /// Newmark average acceleration.
@@ -498,7 +498,7 @@ impl Passage {
 
     /// Change the speed (takes effect at the next restart; changes duration and dt).
     pub fn set_speed(&mut self, speed: f64) -> Result<()> {
-        crate::error::ensure_in_range("vehicle.speed", speed, 0.1, 150.0)?;
+        SPEED.check(speed)?;
         self.next_speed = speed;
         Ok(())
     }
@@ -1061,8 +1061,14 @@ impl Passage {
                 format!("{nm} (a state of this track)"),
             ));
         }
-        crate::error::ensure_in_range("passage state speed", st.speed, 0.1, 150.0)?;
-        crate::error::ensure_in_range("passage state next speed", st.next_speed, 0.1, 150.0)?;
+        for (name, v) in [
+            ("passage state speed", st.speed),
+            ("passage state next speed", st.next_speed),
+        ] {
+            if !SPEED.range.accepts(v) {
+                return Err(Error::invalid(name, v, SPEED.range.describe()));
+            }
+        }
         if st.window[0] > st.window[1] || st.window[1] >= self.mesh.n_sl {
             return Err(Error::invalid(
                 "passage state window",
