@@ -2,8 +2,8 @@
 //! (tracksettle-fmi2) and the coming FMI 3.0 export share.
 //!
 //! * [`vars`]: the one variable table (names, value references, types, causality,
-//!   variability, units, start values, ranges), typed get/set and the GUID; [`laws`]: the
-//!   settlement laws' constants as variables;
+//!   variability, units, start values, ranges), built from the physics' parameter
+//!   specification (`tracksettle_physics::params`), typed get/set and the GUID;
 //! * [`xml`]: `modelDescription.xml` and `documentation/index.html`, generated from it;
 //! * [`resources`]: the FMU's `resources/` directory (`model.json`), found from a resource
 //!   location or from the library's own path;
