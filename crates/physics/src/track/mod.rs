@@ -291,10 +291,12 @@ impl Track {
         }
         for (i, &k) in self.stiffness.iter().enumerate() {
             if !SLEEPER_STIFFNESS.range.accepts(k) {
+                let (lo, hi) = SLEEPER_STIFFNESS.range.bounds();
+                let (lo, hi) = (lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY));
                 return Err(Error::invalid(
                     format!("sleeper[{}].stiffness", i + 1),
                     k,
-                    "a finite number in [1e5, 1e10] N/m",
+                    format!("a finite number in [{lo:e}, {hi:e}] N/m"),
                 ));
             }
         }
