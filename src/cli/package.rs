@@ -170,7 +170,7 @@ pub fn native_run(a: NativeRunArgs) -> Result<()> {
     let mut model = Model::new(config.params.clone());
     for s in &a.set {
         let (var, value) = vars::parse_assignment(&table, s)?;
-        vars::set(&table, &mut model, &var, value)?;
+        vars::set(&mut model, &var, value)?;
         if var.name == "vehicle.speed" {
             // Speeds are m/s: `vehicle.speed=100` is 360 km/h, said so.
             let v = model.params().vehicle.speed;

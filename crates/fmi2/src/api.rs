@@ -587,7 +587,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     // SAFETY: the master's arrays of nvr elements (FMI 2.0.4 §2.1.7), get_values' contract.
     unsafe {
         get_values(c, Func::GetReal, vr, nvr, value, "Real", |inst, id| {
-            vars::get_real(&inst.table, &inst.model, id)
+            vars::get_real(&inst.model, id)
         })
     }
 }
@@ -608,7 +608,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
             nvr,
             value,
             "Integer",
-            |inst, id| vars::get_integer(&inst.table, &inst.model, id),
+            |inst, id| vars::get_integer(&inst.model, id),
         )
     }
 }
@@ -701,7 +701,7 @@ unsafe fn set_values(
                     ),
                 );
             };
-            if let Err(e) = vars::set(&inst.table, &mut inst.model, var, value) {
+            if let Err(e) = vars::set(&mut inst.model, var, value) {
                 return fail(inst, func, e);
             }
             inst.log

@@ -2,8 +2,8 @@
 //! (tracksettle-fmi2) and the coming FMI 3.0 export share.
 //!
 //! * [`vars`]: the one variable table (names, value references, types, causality,
-//!   variability, units, start values, ranges), typed get/set and the GUID; [`laws`]: the
-//!   settlement laws' constants as variables;
+//!   variability, units, start values, ranges), built from the physics' parameter
+//!   specification (`tracksettle_physics::params`), typed get/set and the GUID;
 //! * [`xml`]: `modelDescription.xml` and `documentation/index.html`, generated from it;
 //! * [`resources`]: the FMU's `resources/` directory (`model.json`), found from a resource
 //!   location or from the library's own path;
@@ -15,7 +15,6 @@
 #![deny(unsafe_op_in_unsafe_fn, clippy::undocumented_unsafe_blocks)]
 
 pub mod elf;
-pub mod laws;
 pub mod package;
 pub mod resources;
 pub mod vars;
@@ -24,7 +23,7 @@ pub mod xml;
 // The physics and the error type under the crate paths the modules use (`crate::model`, …).
 use tracksettle_common::error;
 use tracksettle_common::Result;
-use tracksettle_physics::{dynamics, model, settlement, track, vehicle};
+use tracksettle_physics::{contact, dynamics, model, params, settlement, track, vehicle};
 
 /// `modelIdentifier` (and the name of the shared library inside the FMU).
 pub const MODEL_IDENTIFIER: &str = "TrackSettlement";
