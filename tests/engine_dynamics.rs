@@ -2,8 +2,8 @@
 //!
 //! 1. P2 resonance: the time integration's dynamic contact force on a small sinusoidal
 //!    irregularity, against the linearised model solved in the frequency domain
-//!    (Passage::linear_contact_response: complex dynamic stiffness of the same track,
-//!    vehicle receptance, Hertz spring linearised at P). Its peak between 20 and 150 Hz is
+//!    (analytical::linear_contact_response, tests/analytical/: complex dynamic stiffness
+//!    of the same track, vehicle receptance, Hertz spring linearised at P). Its peak between 20 and 150 Hz is
 //!    the P2 resonance (unsprung mass bouncing on the track, Jenkins et al. 1974; with the
 //!    default track ≈ 70 Hz; the next peak, ≈ 230 Hz, is the sleeper between pad and
 //!    ballast); the time-domain amplitudes must follow the linearised response within 5 %
@@ -17,6 +17,8 @@
 //!    form includes that damping (Fourier integral in the moving frame). Measured: 1.047,
 //!    1.150, 1.378, 1.606 at v/v_cr = 0.3, 0.5, 0.7, 0.8 against 1.047, 1.150, 1.380, 1.609;
 //!    the static deflection is within 0.02 % of the Winkler value (β·a = 0.48).
+
+mod analytical;
 
 use tracksettle::dynamics::{Passage, SolverParams};
 use tracksettle::track::{Irregularity, Track};
@@ -91,9 +93,8 @@ fn frequency_domain_amplitude(p: &Passage, lambda: f64) -> nalgebra::Complex<f64
     let x_mid = 0.7 * p.track().length();
     let mut sum = nalgebra::Complex::new(0.0, 0.0);
     for k in 0..8 {
-        sum += p
-            .linear_contact_response(x_mid + a * k as f64 / 8.0, kappa)
-            .unwrap()[0];
+        sum +=
+            analytical::linear_contact_response(p, x_mid + a * k as f64 / 8.0, kappa).unwrap()[0];
     }
     sum / 8.0
 }

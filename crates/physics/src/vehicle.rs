@@ -144,6 +144,71 @@ impl VehicleParams {
     }
 }
 
+/// The half bogie's matrices (paper Section 4.1), DOFs [z_b, φ, z_1, z_2] downwards
+/// positive: mass, primary stiffness and damping, and the constant loads (car body share
+/// and self-weight).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleMatrices {
+    /// Diagonal mass [kg, kg·m²].
+    pub m: [f64; 4],
+    pub k: [[f64; 4]; 4],
+    pub c: [[f64; 4]; 4],
+    /// Constant downward loads [N, N·m].
+    pub f: [f64; 4],
+}
+
+impl VehicleParams {
+    /// Mass, stiffness, damping and constant loads of the half bogie; primary spring i
+    /// (wheel i, at l_i = ±wheelbase/2 from the frame's centre) stretches by
+    /// e_i = z_b + l_i φ − z_i.
+    #[allow(clippy::needless_range_loop)] // b_r b_s, as the formula reads
+    pub fn matrices(&self) -> VehicleMatrices {
+        let l = [0.5 * self.wheelbase, -0.5 * self.wheelbase];
+        let mut k = [[0.0; 4]; 4];
+        let mut c = [[0.0; 4]; 4];
+        for (i, &li) in l.iter().enumerate() {
+            let b = {
+                let mut b = [1.0, li, 0.0, 0.0];
+                b[2 + i] = -1.0;
+                b
+            };
+            for r in 0..4 {
+                for s in 0..4 {
+                    k[r][s] += self.primary_stiffness * b[r] * b[s];
+                    c[r][s] += self.primary_damping * b[r] * b[s];
+                }
+            }
+        }
+        let mw = self.wheel_mass();
+        VehicleMatrices {
+            m: [self.bogie_mass, self.bogie_pitch_inertia, mw, mw],
+            k,
+            c,
+            f: [
+                self.body_force() + self.bogie_mass * GRAVITY,
+                0.0,
+                mw * GRAVITY,
+                mw * GRAVITY,
+            ],
+        }
+    }
+
+    /// Static state [z_b, φ, z_1, z_2] with the wheels at `zw` [m]: each primary spring
+    /// carries half the frame's constant load (statically determinate half bogie).
+    pub fn static_state(&self, zw: [f64; 2]) -> [f64; 4] {
+        let q = 0.5 * self.matrices().f[0];
+        let e = q / self.primary_stiffness;
+        let zb1 = zw[0] + e;
+        let zb2 = zw[1] + e;
+        [
+            0.5 * (zb1 + zb2),
+            (zb1 - zb2) / self.wheelbase,
+            zw[0],
+            zw[1],
+        ]
+    }
+}
+
 impl Default for VehicleParams {
     /// The Class 91 preset.
     fn default() -> Self {

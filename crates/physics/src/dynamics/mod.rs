@@ -46,8 +46,17 @@
 
 #![allow(clippy::needless_range_loop)] // index loops read like the formulas here
 
+pub mod assembly;
 pub mod banded;
+mod compliance;
+mod contact_solve;
+mod interface;
+pub mod mesh;
+pub mod newmark;
 mod passage;
+mod peaks;
+mod state;
+mod window;
 
 use serde::{Deserialize, Serialize};
 

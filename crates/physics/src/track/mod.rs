@@ -9,6 +9,7 @@ pub mod beam;
 pub mod cases;
 pub mod irregularity;
 pub mod random;
+pub mod supports;
 
 use serde::{Deserialize, Serialize};
 
