@@ -29,13 +29,13 @@ impl ContactParams {
         ensure_in_range("contact.hertzConstant", self.hertz_constant, 1e8, 1e13)
     }
 
-    /// Contact force [N] at compression δ [m].
+    /// Contact force \[N\] at compression δ \[m\].
     #[inline]
     pub fn force(&self, delta: f64) -> f64 {
         hertz_force(self.hertz_constant, delta)
     }
 
-    /// Compression [m] that carries force F [N] (F ≥ 0).
+    /// Compression \[m\] that carries force F \[N\] (F ≥ 0).
     pub fn compression(&self, force: f64) -> f64 {
         (force.max(0.0) / self.hertz_constant).powf(2.0 / 3.0)
     }

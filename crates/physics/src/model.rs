@@ -1,5 +1,5 @@
 //! The co-simulation model: repeated passages and the settlement loop in simulation time,
-//! free of FMI (what [`crate::fmi2`] maps its variables onto, like `model.c` of the
+//! free of FMI (what the crate tracksettle-fmi2 maps its variables onto, like `model.c` of the
 //! Modelica Reference-FMUs).
 //!
 //! # Passage semantics (CONTRACT.md, "Time and passages")
@@ -27,7 +27,7 @@
 //!   [`max_resolvable_time`]) are refused, and every call runs a bounded number of
 //!   internal steps.
 //!
-//! At the end of every passage ([`Model::complete_passage`]):
+//! At the end of every passage (`Model::complete_passage`):
 //! 1. each measured sleeper's peaks become one load cycle ([`CycleLoad`]: static wheel load
 //!    Pref = axleLoad·g/2, the sleeper's own trackbed stiffness);
 //! 2. the selected law applies ΔN = `cyclesPerPassage` such cycles
@@ -65,17 +65,17 @@ use crate::{Result, GRAVITY};
 /// Tolerance, relative to the internal step dt, within which an internal step counts as
 /// ending at the communication point: 1e-4·dt = 20 ns at the default dt of 0.2 ms.
 pub const STEP_END_TOLERANCE_REL: f64 = 1e-4;
-/// Least tolerance [s]: above libcosim's truncation of step sizes to whole nanoseconds.
+/// Least tolerance \[s\]: above libcosim's truncation of step sizes to whole nanoseconds.
 pub const STEP_END_TOLERANCE_ABS: f64 = 5e-9;
 /// Times must resolve the tolerance this many times over (ulp(t) ≤ tol / 64).
 const TIME_RESOLUTION_MARGIN: f64 = 64.0;
 
-/// Tolerance [s] within which a step ends at the communication point, for internal step `dt`.
+/// Tolerance \[s\] within which a step ends at the communication point, for internal step `dt`.
 pub fn step_end_tolerance(dt: f64) -> f64 {
     (STEP_END_TOLERANCE_REL * dt).max(STEP_END_TOLERANCE_ABS)
 }
 
-/// Largest |t| [s] at which an internal step `dt` [s] is still resolved: every |t| below it
+/// Largest |t| \[s\] at which an internal step `dt` \[s\] is still resolved: every |t| below it
 /// has ulp(t) ≤ step_end_tolerance(dt) / 64 (IEEE 754 binary64: ulp(t) = 2^(e−52) for
 /// 2^e ≤ t < 2^(e+1)). 2^21 s = 2.1e6 s (24 days) at the default dt of 0.2 ms.
 pub fn max_resolvable_time(dt: f64) -> f64 {
@@ -83,7 +83,7 @@ pub fn max_resolvable_time(dt: f64) -> f64 {
     2f64.powi(ulp.log2().floor() as i32 + 53)
 }
 
-/// Refuse a time `t` [s] named `name` that cannot resolve the internal step `dt` [s] (at
+/// Refuse a time `t` \[s\] named `name` that cannot resolve the internal step `dt` \[s\] (at
 /// t = 1e17 even t + passageDuration == t, so no step would ever end).
 pub fn check_time_resolves(name: &str, t: f64, dt: f64) -> Result<()> {
     let limit = max_resolvable_time(dt);
@@ -126,7 +126,7 @@ fn check_passage_work(params: &ModelParams, speed: f64) -> Result<()> {
 /// Time per integrated DOF and step measured for case study 1 (README, "Speed") [ns].
 const NS_PER_DOF_STEP: f64 = 12.9;
 
-/// Largest fraction of a passage's time steps in which a wheel may be out of contact [1]
+/// Largest fraction of a passage's time steps in which a wheel may be out of contact \[1\]
 /// before the passage counts as failed (fmi2Discard): the Hertz contact takes short flights,
 /// but a wheel off the rail for a tenth of the passage means a rail far rougher, or a speed
 /// far higher, than the model and the settlement laws were made for. 0.1: the project's
@@ -178,9 +178,9 @@ pub fn law_from_number(n: i64) -> Result<LawKind> {
 /// The inputs (continuous-time in FMI terms; the model reads them at each passage end).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct Inputs {
-    /// ΔN applied at the end of each passage [1].
+    /// ΔN applied at the end of each passage \[1\].
     pub cycles_per_passage: f64,
-    /// Law 0 only: added to each sleeper's settlement at the end of each passage [m].
+    /// Law 0 only: added to each sleeper's settlement at the end of each passage \[m\].
     pub settlement_increment: Vec<f64>,
 }
 
@@ -190,15 +190,15 @@ pub const DEFAULT_CYCLES_PER_PASSAGE: f64 = 1000.0;
 /// Where the long-term loop stands (plain data, part of the FMU state).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct Progress {
-    /// Simulation time now [s].
+    /// Simulation time now \[s\].
     pub time: f64,
-    /// Simulation time at which the passage in progress started [s].
+    /// Simulation time at which the passage in progress started \[s\].
     pub passage_start: f64,
-    /// Permanent settlement (sleeper level, downwards positive) per measured sleeper [m].
+    /// Permanent settlement (sleeper level, downwards positive) per measured sleeper \[m\].
     pub settlement: Vec<f64>,
     /// Per-sleeper law state.
     pub laws: Vec<SleeperState>,
-    /// Load cycles applied so far [1].
+    /// Load cycles applied so far \[1\].
     pub cycles: f64,
     /// Passages completed.
     pub passages: u64,
@@ -255,7 +255,7 @@ pub enum StepOutcome {
     /// A law failed at some sleepers at the end of a passage, or a wheel was out of contact
     /// too long in it; the model stopped there.
     Failed {
-        /// Simulation time at which the model stopped (the end of the failing passage) [s].
+        /// Simulation time at which the model stopped (the end of the failing passage) \[s\].
         time: f64,
         /// Indices (0-based) of the sleepers that failed in that update.
         sleepers: Vec<usize>,
@@ -263,7 +263,7 @@ pub enum StepOutcome {
     },
 }
 
-/// Summary statistics over all measured sleepers [m].
+/// Summary statistics over all measured sleepers \[m\].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SettlementStats {
     pub mean: f64,
@@ -427,7 +427,7 @@ impl Model {
         self.engine.as_ref().map(|(p, _)| p)
     }
 
-    /// Validate, build, and start the run at `start_time` [s] (end of FMI initialization).
+    /// Validate, build, and start the run at `start_time` \[s\] (end of FMI initialization).
     pub fn initialize(&mut self, start_time: f64) -> Result<()> {
         if !start_time.is_finite() {
             return Err(Error::invalid("startTime", start_time, "a finite time [s]"));
@@ -455,12 +455,12 @@ impl Model {
         Ok(())
     }
 
-    /// Time one passage takes at the speed of the passage in progress [s].
+    /// Time one passage takes at the speed of the passage in progress \[s\].
     pub fn passage_duration(&mut self) -> Result<f64> {
         Ok(self.engine_mut()?.duration())
     }
 
-    /// The internal time step of the passage in progress [s] (0 before the engine is built).
+    /// The internal time step of the passage in progress \[s\] (0 before the engine is built).
     pub fn passage_dt(&self) -> f64 {
         self.engine_ref().map_or(0.0, |p| p.dt())
     }
@@ -470,12 +470,12 @@ impl Model {
         self.engine_ref().map(|p| p.duration())
     }
 
-    /// Contact force of wheel j (0 or 1) now [N]; 0 before the engine is built.
+    /// Contact force of wheel j (0 or 1) now \[N\]; 0 before the engine is built.
     pub fn contact_force(&self, wheel: usize) -> f64 {
         self.engine_ref().map_or(0.0, |p| p.contact_force(wheel))
     }
 
-    /// Force from sleeper i into the ballast now, vehicle-induced [N].
+    /// Force from sleeper i into the ballast now, vehicle-induced \[N\].
     pub fn sleeper_force(&self, sleeper: usize) -> f64 {
         self.engine_ref().map_or(0.0, |p| p.sleeper_force(sleeper))
     }
@@ -495,12 +495,12 @@ impl Model {
     }
 
     /// [`step_end_tolerance`] for the internal step now (the absolute floor before the
-    /// engine is built) [s].
+    /// engine is built) \[s\].
     pub fn time_tolerance(&self) -> f64 {
         step_end_tolerance(self.passage_dt())
     }
 
-    /// Take a master's time `t` [s] as the model's time when it lies within
+    /// Take a master's time `t` \[s\] as the model's time when it lies within
     /// [`Model::time_tolerance`] of it (at a passage boundary the passage then starts at `t`
     /// too: the model's clock follows the master's).
     pub fn adopt_time(&mut self, t: f64) -> Result<()> {
@@ -525,7 +525,7 @@ impl Model {
         self.advance_to(target)
     }
 
-    /// Run every internal step that ends by `target` [s]. On `Err` the model is rolled back
+    /// Run every internal step that ends by `target` \[s\]. On `Err` the model is rolled back
     /// to where it was before the call.
     pub fn advance_to(&mut self, target: f64) -> Result<StepOutcome> {
         if !self.running {

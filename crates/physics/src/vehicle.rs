@@ -22,11 +22,11 @@ use crate::{Error, Result, GRAVITY};
 pub struct VehicleParams {
     /// Running speed [m/s]. FMU: `vehicle.speed`.
     pub speed: f64,
-    /// Mass per axle [kg]; static wheel load = axle_load·g/2. FMU: `vehicle.axleLoad`.
+    /// Mass per axle \[kg\]; static wheel load = axle_load·g/2. FMU: `vehicle.axleLoad`.
     pub axle_load: f64,
-    /// Unsprung mass per wheelset [kg]; each modelled wheel carries half. FMU: `vehicle.unsprungMass`.
+    /// Unsprung mass per wheelset \[kg\]; each modelled wheel carries half. FMU: `vehicle.unsprungMass`.
     pub unsprung_mass: f64,
-    /// Half the bogie frame mass [kg]. FMU: `vehicle.bogieMass`.
+    /// Half the bogie frame mass \[kg\]. FMU: `vehicle.bogieMass`.
     pub bogie_mass: f64,
     /// Half the bogie frame pitch inertia [kg·m²]. FMU: `vehicle.bogiePitchInertia`.
     pub bogie_pitch_inertia: f64,
@@ -34,7 +34,7 @@ pub struct VehicleParams {
     pub primary_stiffness: f64,
     /// Primary suspension damping per wheel [N·s/m]. FMU: `vehicle.primaryDamping`.
     pub primary_damping: f64,
-    /// Distance between the two wheels [m]. FMU: `vehicle.wheelbase`.
+    /// Distance between the two wheels \[m\]. FMU: `vehicle.wheelbase`.
     pub wheelbase: f64,
     /// Wheel–rail contact.
     pub contact: ContactParams,
@@ -99,17 +99,17 @@ impl VehicleParams {
         }
     }
 
-    /// Static wheel load P = axle_load·g/2 [N].
+    /// Static wheel load P = axle_load·g/2 \[N\].
     pub fn static_wheel_load(&self) -> f64 {
         self.axle_load * GRAVITY / 2.0
     }
 
-    /// Mass of one modelled wheel (half a wheelset) [kg].
+    /// Mass of one modelled wheel (half a wheelset) \[kg\].
     pub fn wheel_mass(&self) -> f64 {
         0.5 * self.unsprung_mass
     }
 
-    /// Constant downward force of the car body on the half bogie [N]:
+    /// Constant downward force of the car body on the half bogie \[N\]:
     /// 2P − g·(bogie_mass + unsprung_mass).
     pub fn body_force(&self) -> f64 {
         2.0 * self.static_wheel_load() - GRAVITY * (self.bogie_mass + self.unsprung_mass)
@@ -193,7 +193,7 @@ impl VehicleParams {
         }
     }
 
-    /// Static state [z_b, φ, z_1, z_2] with the wheels at `zw` [m]: each primary spring
+    /// Static state [z_b, φ, z_1, z_2] with the wheels at `zw` \[m\]: each primary spring
     /// carries half the frame's constant load (statically determinate half bogie).
     pub fn static_state(&self, zw: [f64; 2]) -> [f64; 4] {
         let q = 0.5 * self.matrices().f[0];

@@ -1,7 +1,7 @@
 //! Symmetric banded matrices and their LDLᵀ factorisation (no pivoting: the effective
 //! stiffness of the track is symmetric positive definite).
 //!
-//! Storage: row i holds A[i][i−k] for k = 0..=bw at `data[i·(bw+1) + k]` (lower band).
+//! Storage: row i holds `A[i][i−k]` for k = 0..=bw at `data[i·(bw+1) + k]` (lower band).
 
 use crate::{Error, Result};
 
@@ -22,7 +22,7 @@ impl Banded {
         }
     }
 
-    /// A[i][j] for |i − j| ≤ bw (0 outside the band).
+    /// `A[i][j]` for |i − j| ≤ bw (0 outside the band).
     #[inline]
     pub fn get(&self, i: usize, j: usize) -> f64 {
         let (r, c) = if i >= j { (i, j) } else { (j, i) };
@@ -34,7 +34,7 @@ impl Banded {
         }
     }
 
-    /// A[i][j] += v (and the symmetric entry); |i − j| ≤ bw.
+    /// `A[i][j]` += v (and the symmetric entry); |i − j| ≤ bw.
     #[inline]
     pub fn add(&mut self, i: usize, j: usize, v: f64) {
         let (r, c) = if i >= j { (i, j) } else { (j, i) };
@@ -43,7 +43,7 @@ impl Banded {
         self.data[r * (self.bw + 1) + k] += v;
     }
 
-    /// y[i] = Σ_j A[i][j]·x[j] over the block d0..d1 only (rows and columns), y indexed globally.
+    /// `y[i] = Σ_j A[i][j]·x[j]` over the block d0..d1 only (rows and columns), y indexed globally.
     pub fn mul_block(&self, x: &[f64], y: &mut [f64], d0: usize, d1: usize) {
         let b = self.bw;
         for i in d0..d1 {
@@ -65,7 +65,7 @@ impl Banded {
 pub struct BandedLdl {
     pub n: usize,
     pub bw: usize,
-    /// Row i: L[i][i−k] at i·(bw+1)+k for k ≥ 1; 1/D[i] at k = 0.
+    /// Row i: `L[i][i−k]` at i·(bw+1)+k for k ≥ 1; `1/D[i]` at k = 0.
     pub data: Vec<f64>,
 }
 
@@ -162,7 +162,7 @@ impl BandedLdl {
 }
 
 impl Banded {
-    /// y[i] = Σ_j A[i][j]·x[j] for rows and columns in d0..d1 (y overwritten there), for
+    /// `y[i] = Σ_j A[i][j]·x[j]` for rows and columns in d0..d1 (y overwritten there), for
     /// half-bandwidth 4 (the track's numbering). Rolling form: row i's lower entries are read
     /// once and used for both the row and its mirror.
     pub fn mul_block4(&self, x: &[f64], y: &mut [f64], d0: usize, d1: usize) {
@@ -194,7 +194,7 @@ impl Banded {
     }
 }
 
-/// A symmetric matrix of half-bandwidth 4 stored as full rows (9 entries: A[i][i−4..=i+4]),
+/// A symmetric matrix of half-bandwidth 4 stored as full rows (9 entries: `A[i][i−4..=i+4]`),
 /// for a gather-only product whose rows are independent.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FullBand4 {
@@ -218,7 +218,7 @@ impl FullBand4 {
         Self { n, rows }
     }
 
-    /// y[i] = Σ_j A[i][j]·x[j] for i, j in d0..d1 (x outside d0..d1 treated as 0).
+    /// `y[i] = Σ_j A[i][j]·x[j]` for i, j in d0..d1 (x outside d0..d1 treated as 0).
     pub fn mul_block(&self, x: &[f64], y: &mut [f64], d0: usize, d1: usize) {
         let lo = (d0 + 4).min(d1);
         let hi = d1.saturating_sub(4).max(lo);

@@ -23,15 +23,15 @@ pub struct Mesh {
     pub n_meas: usize,
     pub n_nodes: usize,
     pub n_dof: usize,
-    /// Sleeper spacing, element length [m].
+    /// Sleeper spacing, element length \[m\].
     pub a: f64,
     pub le: f64,
-    /// x of node 0 (the first run-in sleeper), from the first measured sleeper [m].
+    /// x of node 0 (the first run-in sleeper), from the first measured sleeper \[m\].
     pub x0: f64,
 }
 
 /// A point on the rail: its element's DOFs [w1, θ1, w2, θ2] and the shape-function values
-/// there (the rail's deflection at the point is n·u[dofs]).
+/// there (the rail's deflection at the point is `n·u[dofs]`).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Point {
     pub dofs: [usize; 4],
@@ -98,7 +98,7 @@ impl Mesh {
             self.off(sl_last * self.ne) + 3,
         )
     }
-    /// The point of the rail at x [m] from the first measured sleeper.
+    /// The point of the rail at x \[m\] from the first measured sleeper.
     #[inline]
     pub fn point(&self, x: f64) -> Point {
         let (e, xi) = self.locate(x);

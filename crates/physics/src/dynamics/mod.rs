@@ -30,8 +30,16 @@
 //! the window are at rest (their vehicle-induced response is below ~1e-4 of the peak there),
 //! DOFs that drop out behind are frozen at their last displacement and act on the window
 //! through their static coupling. The window jumps forward a few bays at a time and is
-//! refactorised (O(window)) when it does. `tests/engine_window.rs` checks it against the
+//! refactorised (O(window)) when it does. `tests/engine_convergence.rs` checks it against the
 //! whole-track integration.
+//!
+//! # Code layout
+//! One idea a file, put together by [`Passage`] (docs/engine.md, "Code layout"):
+//! [`mesh`] (DOF numbering), [`assembly`] (K, M, C from the rail's elements and
+//! [`crate::track::supports`]; the vehicle's matrices are [`crate::vehicle::VehicleMatrices`]),
+//! [`banded`] (LDLᵀ), [`newmark`] (the integrator), `compliance` and `contact_solve` (the
+//! coupled contact step), `window` (the travelling window), `interface` (the tension-free
+//! sleeper–ballast interface), `peaks` (peaks and history), `state` (state copy).
 //!
 //! # Semantics the rest of the crate relies on
 //! * [`Passage::new`] assembles the track, factorises and puts the vehicle at the start of
@@ -70,27 +78,27 @@ use crate::{Error, Result};
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(default)]
 pub struct SolverParams {
-    /// Target time step [s]; the actual dt is passage_duration / n_steps,
+    /// Target time step \[s\]; the actual dt is passage_duration / n_steps,
     /// n_steps = ceil(duration / time_step). FMU: `solver.timeStep`.
     pub time_step: f64,
-    /// Rail beam elements per sleeper bay [1]. FMU: `solver.elementsPerBay`.
+    /// Rail beam elements per sleeper bay \[1\]. FMU: `solver.elementsPerBay`.
     pub elements_per_bay: usize,
-    /// Extra sleepers before the first measured sleeper [1]. FMU: `solver.runInSleepers`.
+    /// Extra sleepers before the first measured sleeper \[1\]. FMU: `solver.runInSleepers`.
     pub run_in_sleepers: usize,
-    /// Extra sleepers after the last measured sleeper [1]. FMU: `solver.runOutSleepers`.
+    /// Extra sleepers after the last measured sleeper \[1\]. FMU: `solver.runOutSleepers`.
     pub run_out_sleepers: usize,
-    /// Distance of the leading wheel before the first measured sleeper at t = 0 [m].
+    /// Distance of the leading wheel before the first measured sleeper at t = 0 \[m\].
     /// FMU: `solver.leadIn`.
     pub lead_in: f64,
-    /// Distance of the trailing wheel past the last measured sleeper at the end [m].
+    /// Distance of the trailing wheel past the last measured sleeper at the end \[m\].
     /// FMU: `solver.leadOut`.
     pub lead_out: f64,
     /// Integrate only a window travelling with the vehicle (false: the whole track).
     /// FMU: `solver.window`.
     pub window: bool,
-    /// Window length ahead of the leading wheel [m]. FMU: `solver.windowAhead`.
+    /// Window length ahead of the leading wheel \[m\]. FMU: `solver.windowAhead`.
     pub window_ahead: f64,
-    /// Window length behind the trailing wheel [m]. FMU: `solver.windowBehind`.
+    /// Window length behind the trailing wheel \[m\]. FMU: `solver.windowBehind`.
     pub window_behind: f64,
     /// Most work one passage may take, in DOF-steps (internal steps × DOFs integrated per
     /// step, [`Passage::work_estimate`]); parameters above it are refused before anything is
@@ -156,21 +164,21 @@ impl SolverParams {
 /// Peak response of one measured sleeper over a passage (one load cycle's amplitude).
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq)]
 pub struct SleeperPeaks {
-    /// Peak force from the sleeper end into the ballast [N] (vehicle-induced: trackbed
+    /// Peak force from the sleeper end into the ballast \[N\] (vehicle-induced: trackbed
     /// spring + damper force).
     pub ballast_force: f64,
-    /// Peak elastic sleeper deflection, downwards [m].
+    /// Peak elastic sleeper deflection, downwards \[m\].
     pub deflection: f64,
-    /// Peak ballast stress, Eq. 14: σ = Fb / (As/2) [Pa].
+    /// Peak ballast stress, Eq. 14: σ = Fb / (As/2) \[Pa\].
     pub ballast_stress: f64,
-    /// Peak rail-pad force [N] (spring + damper).
+    /// Peak rail-pad force \[N\] (spring + damper).
     pub pad_force: f64,
-    /// Dynamic wheel load near this sleeper [N] (Pdyn for Fröhling): the peak contact force
+    /// Dynamic wheel load near this sleeper \[N\] (Pdyn for Fröhling): the peak contact force
     /// of any wheel while it is within half a bay of the sleeper.
     pub wheel_load: f64,
 }
 
-/// Peak and minimum contact force of one wheel over a passage [N].
+/// Peak and minimum contact force of one wheel over a passage \[N\].
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq)]
 pub struct WheelPeaks {
     pub max_force: f64,
@@ -190,13 +198,13 @@ pub struct PassageResult {
 /// One sample of the optional decimated time history ([`Passage::set_history`]).
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq)]
 pub struct HistorySample {
-    /// Time since the start of the passage [s].
+    /// Time since the start of the passage \[s\].
     pub t: f64,
-    /// Leading wheel position from the first measured sleeper [m].
+    /// Leading wheel position from the first measured sleeper \[m\].
     pub x_lead: f64,
-    /// Contact forces of the leading and trailing wheel [N].
+    /// Contact forces of the leading and trailing wheel \[N\].
     pub contact_force: [f64; 2],
-    /// Vehicle-induced rail deflection under the two wheels [m].
+    /// Vehicle-induced rail deflection under the two wheels \[m\].
     pub rail_deflection: [f64; 2],
     /// Vehicle [z_b, φ, z_1, z_2] (absolute, downwards positive) [m, rad].
     pub vehicle: [f64; 4],
@@ -210,7 +218,7 @@ pub struct PassageState {
     /// Speed of the passage in progress [m/s] and the one for the next passage.
     pub speed: f64,
     pub next_speed: f64,
-    /// Settlement in effect (per measured sleeper) [m] and the one for the next passage.
+    /// Settlement in effect (per measured sleeper) \[m\] and the one for the next passage.
     pub settlement: Vec<f64>,
     pub next_settlement: Vec<f64>,
     /// Steps done in this passage.
@@ -225,7 +233,7 @@ pub struct PassageState {
     pub vehicle_u: [f64; 4],
     pub vehicle_v: [f64; 4],
     pub vehicle_a: [f64; 4],
-    /// Contact forces now [N].
+    /// Contact forces now \[N\].
     pub force: [f64; 2],
     pub result: PassageResult,
     /// Trackbed springs in contact, per sleeper (all sleepers; all true in the

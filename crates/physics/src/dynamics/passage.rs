@@ -317,11 +317,11 @@ impl Passage {
         Ok(())
     }
 
-    /// Simulation time one passage takes [s] (= n_steps · dt).
+    /// Simulation time one passage takes \[s\] (= n_steps · dt).
     pub fn duration(&self) -> f64 {
         self.n_steps as f64 * self.nm.dt
     }
-    /// Internal time step [s].
+    /// Internal time step \[s\].
     pub fn dt(&self) -> f64 {
         self.nm.dt
     }
@@ -336,7 +336,7 @@ impl Passage {
     pub fn n_dofs(&self) -> (usize, usize) {
         (self.mesh.n_dof, self.win.dofs())
     }
-    /// Positions of the leading and trailing wheel now [m], from the first measured sleeper.
+    /// Positions of the leading and trailing wheel now \[m\], from the first measured sleeper.
     pub fn wheel_x(&self) -> [f64; 2] {
         let (a, b) = self.wheel_positions(self.step);
         [a, b]
@@ -349,12 +349,12 @@ impl Passage {
     pub fn vehicle_acceleration(&self) -> [f64; 4] {
         self.za
     }
-    /// Rail deflection (vehicle-induced) at x now [m].
+    /// Rail deflection (vehicle-induced) at x now \[m\].
     pub fn rail_deflection(&self, x: f64) -> f64 {
         let pt = self.mesh.point(x);
         pt.dot(&self.u) - pt.dot(&self.iface.u_sw)
     }
-    /// Elastic deflection of measured sleeper i now [m].
+    /// Elastic deflection of measured sleeper i now \[m\].
     pub fn sleeper_deflection(&self, sleeper: usize) -> f64 {
         self.deflection_of(sleeper + self.mesh.n_in)
     }
@@ -580,12 +580,12 @@ impl Passage {
         &self.peaks.result
     }
 
-    /// Contact force of wheel j (0 leading or 1 trailing) now [N].
+    /// Contact force of wheel j (0 leading or 1 trailing) now \[N\].
     pub fn contact_force(&self, wheel: usize) -> f64 {
         self.force.get(wheel).copied().unwrap_or(0.0)
     }
 
-    /// Force from measured sleeper i into the ballast now, vehicle-induced [N].
+    /// Force from measured sleeper i into the ballast now, vehicle-induced \[N\].
     pub fn sleeper_force(&self, sleeper: usize) -> f64 {
         if sleeper >= self.mesh.n_meas {
             return 0.0;
@@ -593,14 +593,14 @@ impl Passage {
         self.ballast_force_of(sleeper + self.mesh.n_in)
     }
 
-    /// Sum of the ballast forces of all sleepers (run-in and run-out included) now [N].
+    /// Sum of the ballast forces of all sleepers (run-in and run-out included) now \[N\].
     pub fn total_ballast_force(&self) -> f64 {
         (0..self.mesh.n_sl)
             .map(|sl| self.ballast_force_of(sl))
             .sum()
     }
 
-    /// Rail-pad force of measured sleeper i now [N].
+    /// Rail-pad force of measured sleeper i now \[N\].
     pub fn pad_force(&self, sleeper: usize) -> f64 {
         if sleeper >= self.mesh.n_meas {
             return 0.0;

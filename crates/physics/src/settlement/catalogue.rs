@@ -9,9 +9,9 @@
 //! Conventions (the paper's printing is loose; each choice is stated once here):
 //! * "log" in Table 1 and the Appendix is log₁₀ (the paper writes log and log₁₀ for the same
 //!   Shenton/Selig forms); "ln" is the natural log.
-//! * "log N^k" (Indraratna [26]: 0.8 log N², Partington: 0.29 log₁₀ N^1.77) is read as
+//! * "log N^k" (Indraratna \[26\]: 0.8 log N², Partington: 0.29 log₁₀ N^1.77) is read as
 //!   (log₁₀ N)^k: log(N²) = 2 log N would have been merged with the linear term. The other
-//!   readings are in the entries' notes (Indraratna [26] with ln: 56 mm at 10⁵ cycles).
+//!   readings are in the entries' notes (Indraratna \[26\] with ln: 56 mm at 10⁵ cycles).
 //! * Strain-based equations (ε_N) become settlement through a layer thickness,
 //!   [`Inputs::layer_thickness_mm`], default 300 mm (UK standard ballast depth below the
 //!   sleeper, and the height of Alva-Hurtado & Selig's triaxial specimens).
@@ -155,9 +155,9 @@ pub struct Entry {
     pub equation: &'static str,
     pub equation_type: EquationType,
     pub test_type: TestType,
-    /// Equivalent axle load [t], where given.
+    /// Equivalent axle load \[t\], where given.
     pub axle_load_t: Option<f64>,
-    /// Maximum / minimum axle load per cycle [t], where given.
+    /// Maximum / minimum axle load per cycle \[t\], where given.
     pub axle_load_range_t: Option<(f64, f64)>,
     pub output: Output,
     /// `None`: the paper does not give the constants (or no equation): not evaluable.
@@ -171,27 +171,27 @@ pub struct Entry {
 /// Inputs some equations need besides N (published units as noted).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Inputs {
-    /// Thickness turning strain into settlement [mm]; default 300.
+    /// Thickness turning strain into settlement \[mm\]; default 300.
     pub layer_thickness_mm: f64,
-    /// Porosity n [1] (ORE).
+    /// Porosity n \[1\] (ORE).
     pub porosity: Option<f64>,
     /// Deviator stress σ1 − σ3 [MPa, inferred] (ORE 1970).
     pub deviator_stress_mpa: Option<f64>,
-    /// First-cycle strain (fraction) or settlement [mm], per the entry's output.
+    /// First-cycle strain (fraction) or settlement \[mm\], per the entry's output.
     pub first_cycle: Option<f64>,
-    /// Loading force F [kN] (Hettler).
+    /// Loading force F \[kN\] (Hettler).
     pub force_kn: Option<f64>,
-    /// Vertical pressure σ [kPa] (Thom & Oakley, scaled).
+    /// Vertical pressure σ \[kPa\] (Thom & Oakley, scaled).
     pub pressure_kpa: Option<f64>,
     /// Subgrade stiffness ks (Thom & Oakley, scaled; 47 is its reference, units as published).
     pub subgrade_stiffness: Option<f64>,
     /// Trackbed stiffness [N/m] (Fröhling).
     pub trackbed_stiffness: Option<f64>,
-    /// Pdyn/Pref [1] (Fröhling).
+    /// Pdyn/Pref \[1\] (Fröhling).
     pub load_ratio: Option<f64>,
-    /// Peak elastic sleeper deflection [mm] (Guérin).
+    /// Peak elastic sleeper deflection \[mm\] (Guérin).
     pub deflection_mm: Option<f64>,
-    /// σd/σs [1] (Shahin).
+    /// σd/σs \[1\] (Shahin).
     pub stress_ratio: Option<f64>,
 }
 
@@ -445,7 +445,7 @@ fn need(v: Option<f64>, entry: &Entry, what: &str) -> Result<f64> {
     }
 }
 
-/// Settlement [mm] after `n` cycles (N ≥ 1) of `entry`, with `inputs` where the equation
+/// Settlement \[mm\] after `n` cycles (N ≥ 1) of `entry`, with `inputs` where the equation
 /// needs them. Errors for entries without published constants and for missing inputs.
 pub fn evaluate(entry: &Entry, n: f64, inputs: &Inputs) -> Result<f64> {
     if !(n.is_finite() && n >= 1.0) {

@@ -1,4 +1,4 @@
-//! Fröhling's law (paper Eq. 7, Table 3, Appendix; Fröhling 1998, ref. [34]).
+//! Fröhling's law (paper Eq. 7, Table 3, Appendix; Fröhling 1998, ref. \[34\]).
 //!
 //! The paper prints two forms of S_N, the total settlement after N cycles:
 //! * Table 3 (the form used in the VTI comparison): S_N = B · (P_dyn/P_ref)^w · ln N,
@@ -81,11 +81,11 @@ pub struct FrohlingParams {
     pub k1: f64,
     /// K₂ [published "m⁻¹"/"mm⁻¹", multiplies k in MN/m]; default −1.96 (Eq. 7, Appendix).
     pub k2: f64,
-    /// K₃ [1]; default 1.34 (Eq. 7, Table 3).
+    /// K₃ \[1\]; default 1.34 (Eq. 7, Table 3).
     pub k3: f64,
-    /// w [1]; default 0.3 (Eq. 7, Table 3).
+    /// w \[1\]; default 0.3 (Eq. 7, Table 3).
     pub w: f64,
-    /// Metres per unit of S_N [m]; default 10⁻⁶ (S_N in µm, chosen from the magnitudes).
+    /// Metres per unit of S_N \[m\]; default 10⁻⁶ (S_N in µm, chosen from the magnitudes).
     pub unit: f64,
     /// Lower end of the validity range [N/m]; default 60·10⁶ (Section 2.3.3).
     pub stiffness_min: f64,
@@ -113,16 +113,16 @@ impl Default for FrohlingParams {
 /// Result of evaluating Fröhling's prefactor for one sleeper.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FrohlingFactor {
-    /// dS_N/d(ln N) [m], ≥ 0.
+    /// dS_N/d(ln N) \[m\], ≥ 0.
     pub per_ln_cycle: f64,
-    /// The bracket B = K₁ + K₂·k/K₃ at the stiffness used [1] (may be negative).
+    /// The bracket B = K₁ + K₂·k/K₃ at the stiffness used \[1\] (may be negative).
     pub bracket: f64,
     /// The stiffness lies outside [stiffness_min, stiffness_max].
     pub out_of_range: bool,
 }
 
 /// Fröhling's prefactor: S_N = per_ln_cycle · ln N.
-/// `stiffness` [N/m], `wheel_load` P_dyn [N], `static_wheel_load` P_ref [N].
+/// `stiffness` [N/m], `wheel_load` P_dyn \[N\], `static_wheel_load` P_ref \[N\].
 pub fn factor(
     p: &FrohlingParams,
     stiffness: f64,
@@ -164,7 +164,7 @@ pub fn ln_cycles(n: f64) -> f64 {
     n.max(1.0).ln()
 }
 
-/// Total settlement S_N [m] after `cycles` cycles at constant inputs.
+/// Total settlement S_N \[m\] after `cycles` cycles at constant inputs.
 pub fn total(
     p: &FrohlingParams,
     stiffness: f64,
@@ -175,7 +175,7 @@ pub fn total(
     factor(p, stiffness, wheel_load, static_wheel_load).per_ln_cycle * ln_cycles(cycles)
 }
 
-/// Increment S(N+ΔN) − S(N) [m] with the current inputs, and the out-of-range flag.
+/// Increment S(N+ΔN) − S(N) \[m\] with the current inputs, and the out-of-range flag.
 pub fn increment(
     p: &FrohlingParams,
     stiffness: f64,

@@ -1,4 +1,4 @@
-//! Guérin's law (paper Eq. 4, Table 3; Guérin 1996, ref. [28]).
+//! Guérin's law (paper Eq. 4, Table 3; Guérin 1996, ref. \[28\]).
 //!
 //! dS/dN = i · d^j with the peak elastic sleeper deflection d. The published constants
 //! (i = 1.44·10⁻⁶, j = 2.51) assume **d and S in millimetres** (inferred from the paper's
@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 pub struct GuerinParams {
     /// i of Eq. 4 [mm^(1−j) per cycle]; default 1.44·10⁻⁶ (Eq. 4, Table 3).
     pub coefficient: f64,
-    /// j of Eq. 4 [1]; default 2.51 (Eq. 4, Table 3).
+    /// j of Eq. 4 \[1\]; default 2.51 (Eq. 4, Table 3).
     pub exponent: f64,
 }
 
@@ -26,7 +26,7 @@ impl Default for GuerinParams {
     }
 }
 
-/// Settlement rate dS/dN [m per cycle] for a peak elastic sleeper deflection `deflection` [m]
+/// Settlement rate dS/dN [m per cycle] for a peak elastic sleeper deflection `deflection` \[m\]
 /// (downwards positive; an upward or zero peak gives zero).
 pub fn rate(p: &GuerinParams, deflection: f64) -> f64 {
     if deflection <= 0.0 {
@@ -38,7 +38,7 @@ pub fn rate(p: &GuerinParams, deflection: f64) -> f64 {
     rate_mm * 1e-3
 }
 
-/// Settlement increment [m] of `delta_cycles` cycles at constant deflection: Eq. 4 is a rate
+/// Settlement increment \[m\] of `delta_cycles` cycles at constant deflection: Eq. 4 is a rate
 /// law, so the increment is the rate times ΔN (independent of the cycles before).
 pub fn increment(p: &GuerinParams, deflection: f64, delta_cycles: f64) -> f64 {
     rate(p, deflection) * delta_cycles

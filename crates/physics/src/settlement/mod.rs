@@ -35,15 +35,15 @@ pub use semi_analytical::{Material, SemiParams};
 /// One load cycle's amplitude at one sleeper end (all SI).
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq)]
 pub struct CycleLoad {
-    /// Peak ballast force of the sleeper end [N] (Sato Eq. 5).
+    /// Peak ballast force of the sleeper end \[N\] (Sato Eq. 5).
     pub ballast_force: f64,
-    /// Peak ballast stress, Eq. 14 [Pa] (semi-analytical σ2, Sato Eq. 6).
+    /// Peak ballast stress, Eq. 14 \[Pa\] (semi-analytical σ2, Sato Eq. 6).
     pub ballast_stress: f64,
-    /// Peak elastic sleeper deflection [m], downwards positive (Guérin).
+    /// Peak elastic sleeper deflection \[m\], downwards positive (Guérin).
     pub deflection: f64,
-    /// Dynamic wheel load near the sleeper, Pdyn [N] (Fröhling).
+    /// Dynamic wheel load near the sleeper, Pdyn \[N\] (Fröhling).
     pub wheel_load: f64,
-    /// Reference (static) wheel load, Pref [N] (Fröhling).
+    /// Reference (static) wheel load, Pref \[N\] (Fröhling).
     pub static_wheel_load: f64,
     /// Trackbed stiffness under the sleeper end [N/m] (Fröhling k, semi-analytical E).
     pub trackbed_stiffness: f64,
@@ -53,7 +53,7 @@ pub struct CycleLoad {
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq)]
 #[serde(default)]
 pub struct SleeperState {
-    /// Accumulated plastic strain εp of the semi-analytical model [1].
+    /// Accumulated plastic strain εp of the semi-analytical model \[1\].
     pub plastic_strain: f64,
     /// σ2 ≥ σu was reached (semi-analytical): further settlement is not meaningful.
     /// Sticky: once set, never cleared by `apply`.
@@ -61,7 +61,7 @@ pub struct SleeperState {
     /// The input lay outside the law's validity range (Fröhling 60–132 MN/m, or its bracket
     /// negative) in some update. Sticky.
     pub out_of_range: bool,
-    /// Threshold stress σt after the last semi-analytical update [Pa] (0 before any).
+    /// Threshold stress σt after the last semi-analytical update \[Pa\] (0 before any).
     pub threshold_stress: f64,
 }
 
@@ -433,7 +433,7 @@ fn check_load(name: &str, v: f64) -> Result<()> {
     }
 }
 
-/// Settlement [m] of `delta_cycles` cycles of amplitude `load` starting after
+/// Settlement \[m\] of `delta_cycles` cycles of amplitude `load` starting after
 /// `cycles_before` cycles, with the law `kind`; updates `state` (plastic strain, flags).
 ///
 /// External returns 0. Negative peaks (upward force, stress or deflection) count as zero.

@@ -1,4 +1,4 @@
-//! Sato's law (paper Eqs. 5 and 6, Table 2, Table 3; Sato 1997, ref. [42]).
+//! Sato's law (paper Eqs. 5 and 6, Table 2, Table 3; Sato 1997, ref. \[42\]).
 //!
 //! * Eq. 5, power form: S_N = a · F^b · c · N, F the peak ballast force of the sleeper end.
 //! * Eq. 6, threshold form: S_N = d · (P − P_th)² · e · N for P > P_th (else 0), P the peak
@@ -26,7 +26,7 @@ pub const TABLE2_POWER: [(f64, f64, f64); 4] = [
 /// Table 2, lower part: d for Eq. 6 (one value for all depths).
 pub const TABLE2_D: f64 = 2.70e-10;
 
-/// Table 2, lower part: (ballast depth h_b [m], P_th [Pa], e [1]) for Eq. 6.
+/// Table 2, lower part: (ballast depth h_b \[m\], P_th \[Pa\], e \[1\]) for Eq. 6.
 pub const TABLE2_THRESHOLD: [(f64, f64, f64); 4] = [
     (0.15, 37.5e3, 1.30),
     (0.20, 38.6e3, 1.14),
@@ -66,13 +66,13 @@ pub struct SatoParams {
     pub form: SatoForm,
     /// a of Eq. 5 [mm per cycle per kN^b, with c]; default 4.365·10⁻¹³ (Table 3's a read as a·c).
     pub a: f64,
-    /// b of Eq. 5 [1]; default 4 (Table 3).
+    /// b of Eq. 5 \[1\]; default 4 (Table 3).
     pub b: f64,
-    /// c of Eq. 5 [1]; default 1 (Table 3 has no c: its a is the product a·c).
+    /// c of Eq. 5 \[1\]; default 1 (Table 3 has no c: its a is the product a·c).
     pub c: f64,
     /// d of Eq. 6 [mm per cycle per kPa²]; default 2.70·10⁻¹⁰ (Table 2).
     pub d: f64,
-    /// Ballast depth h_b [m] selecting P_th and e of Eq. 6 (Table 2, linear interpolation
+    /// Ballast depth h_b \[m\] selecting P_th and e of Eq. 6 (Table 2, linear interpolation
     /// between its rows, 0.15–0.30 m); default 0.30 m (UK standard ballast depth under the
     /// sleeper, the deepest row of Table 2).
     pub ballast_depth: f64,
@@ -107,7 +107,7 @@ impl SatoParams {
         })
     }
 
-    /// Eq. 6 for ballast depth `depth` [m].
+    /// Eq. 6 for ballast depth `depth` \[m\].
     pub fn threshold_form(depth: f64) -> Self {
         Self {
             form: SatoForm::Threshold,
@@ -117,7 +117,7 @@ impl SatoParams {
     }
 }
 
-/// (P_th [Pa], e [1]) at ballast depth `depth` [m]: Table 2 interpolated linearly, clamped
+/// (P_th \[Pa\], e \[1\]) at ballast depth `depth` \[m\]: Table 2 interpolated linearly, clamped
 /// to its 0.15–0.30 m range (validate() rejects depths outside it).
 pub fn threshold_row(depth: f64) -> (f64, f64) {
     let t = &TABLE2_THRESHOLD;
@@ -136,8 +136,8 @@ pub fn threshold_row(depth: f64) -> (f64, f64) {
     (l.1, l.2)
 }
 
-/// Settlement rate dS/dN [m per cycle] for peak ballast force `force` [N] (Eq. 5) or peak
-/// ballast pressure `pressure` [Pa] (Eq. 6).
+/// Settlement rate dS/dN [m per cycle] for peak ballast force `force` \[N\] (Eq. 5) or peak
+/// ballast pressure `pressure` \[Pa\] (Eq. 6).
 pub fn rate(p: &SatoParams, force: f64, pressure: f64) -> f64 {
     let rate_mm = match p.form {
         SatoForm::Power => {
@@ -155,7 +155,7 @@ pub fn rate(p: &SatoParams, force: f64, pressure: f64) -> f64 {
     rate_mm * 1e-3
 }
 
-/// Settlement increment [m] of `delta_cycles` cycles: both forms are linear in N, so the
+/// Settlement increment \[m\] of `delta_cycles` cycles: both forms are linear in N, so the
 /// increment is the rate times ΔN, independent of the cycles before.
 pub fn increment(p: &SatoParams, force: f64, pressure: f64, delta_cycles: f64) -> f64 {
     rate(p, force, pressure) * delta_cycles

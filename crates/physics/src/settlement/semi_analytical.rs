@@ -47,34 +47,34 @@ const ATOL: f64 = 1e-16;
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
 #[serde(default)]
 pub struct SemiParams {
-    /// σu,ref, ultimate stress at E = Eref [Pa]; default 1120 kPa (Table 3).
+    /// σu,ref, ultimate stress at E = Eref \[Pa\]; default 1120 kPa (Table 3).
     pub sigma_u: f64,
-    /// σt,0, initial threshold stress at E = Eref [Pa]; default 140 kPa (Table 3).
+    /// σt,0, initial threshold stress at E = Eref \[Pa\]; default 140 kPa (Table 3).
     pub sigma_t0: f64,
-    /// h0, initial slope dσt,ref/dεp ("initial plastic modulus") [Pa]; default
+    /// h0, initial slope dσt,ref/dεp ("initial plastic modulus") \[Pa\]; default
     /// 102 380.4 kPa (Table 3).
     pub h0: f64,
-    /// C, stiffness sensitivity of σt and σu (Eqs. 9, 11) [1]; default 0.5 (Table 3).
+    /// C, stiffness sensitivity of σt and σu (Eqs. 9, 11) \[1\]; default 0.5 (Table 3).
     pub c: f64,
-    /// A, plastic modulus of Eq. 8 [Pa]; default 10⁶ kPa (Table 3).
+    /// A, plastic modulus of Eq. 8 \[Pa\]; default 10⁶ kPa (Table 3).
     pub a: f64,
     /// Eref, reference trackbed stiffness [N/m]; default 109.7 MN/m, the mean trackbed
     /// stiffness per sleeper end of case study 1 (Table 4). Not given by the paper
     /// (PAPER-NOTES: "inferred: a reference trackbed stiffness such as the site mean").
     pub e_ref: f64,
-    /// Thickness of the layer whose strain εp becomes settlement [m]; default 0.30 m, the
+    /// Thickness of the layer whose strain εp becomes settlement \[m\]; default 0.30 m, the
     /// standard UK ballast depth below the sleeper soffit (and Table 2's deepest row). Not
     /// given by the paper.
     pub layer_thickness: f64,
-    /// σ1, the minimum stress of a load cycle [Pa]; default 0 (the vehicle-induced ballast
+    /// σ1, the minimum stress of a load cycle \[Pa\]; default 0 (the vehicle-induced ballast
     /// stress returns to zero between passages; the track's own weight is excluded, as in
     /// the sleeper force the engine reports, and as in Figure 5 where σ1 = 0).
     pub sigma_1: f64,
-    /// Stresses are capped at this fraction of σu [1] before integrating, so that σ2 ≥ σu
+    /// Stresses are capped at this fraction of σu \[1\] before integrating, so that σ2 ≥ σu
     /// (failure, Eq. 8 diverges) gives a finite, large increment; default 0.99 (a choice:
     /// the failure flag is the result, the increment past it is not meaningful).
     pub stress_cap: f64,
-    /// Increments of the trapezium rule on the loading half σ1 → σ2 of a cycle (law 5) [1];
+    /// Increments of the trapezium rule on the loading half σ1 → σ2 of a cycle (law 5) \[1\];
     /// default 20 (Section 3: "using 20 increments").
     pub increments_per_cycle: u32,
 }
@@ -99,14 +99,14 @@ impl Default for SemiParams {
 /// The model at one sleeper: Table 3's constants scaled to its trackbed stiffness.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Material {
-    /// φ = 1 − C(1 − E/Eref) [1].
+    /// φ = 1 − C(1 − E/Eref) \[1\].
     pub phi: f64,
-    /// σu = φ·σu,ref [Pa].
+    /// σu = φ·σu,ref \[Pa\].
     pub sigma_u: f64,
     sigma_u_ref: f64,
     sigma_t0: f64,
     h0: f64,
-    /// A [Pa].
+    /// A \[Pa\].
     pub a: f64,
 }
 
@@ -155,14 +155,14 @@ impl Material {
         }
     }
 
-    /// σt(εp) [Pa], Eqs. 9–10. Eq. 10 is evaluated in the equivalent form
+    /// σt(εp) \[Pa\], Eqs. 9–10. Eq. 10 is evaluated in the equivalent form
     /// σt,ref = σu,ref − D²/(h0·εp + D), D = σu,ref − σt0, which cannot overflow or pass σu.
     pub fn threshold(&self, eps: f64) -> f64 {
         let d = self.sigma_u_ref - self.sigma_t0;
         self.phi * (self.sigma_u_ref - d * (d / (self.h0 * eps + d)))
     }
 
-    /// dσt/dεp and d²σt/dεp² [Pa].
+    /// dσt/dεp and d²σt/dεp² \[Pa\].
     pub fn threshold_slopes(&self, eps: f64) -> (f64, f64) {
         let d = self.sigma_u_ref - self.sigma_t0;
         let den = self.h0 * eps + d;
@@ -185,7 +185,7 @@ impl Material {
         Some(d * (s - self.sigma_t0) / (self.h0 * (self.sigma_u_ref - s)))
     }
 
-    /// Plastic strain of loading σ* → σ (σt frozen at `t`, σ* = max(σ1, t)), [1].
+    /// Plastic strain of loading σ* → σ (σt frozen at `t`, σ* = max(σ1, t)), \[1\].
     /// This is the closed form evaluated part-way through a cycle; requires σ < σu.
     pub fn closed_form_partial(&self, sigma1: f64, sigma: f64, t: f64) -> f64 {
         let s_star = sigma1.max(t);
@@ -408,17 +408,17 @@ impl Material {
 pub struct PathPoint {
     /// Cycle number (1-based) the point belongs to.
     pub cycle: u32,
-    /// Stress [Pa].
+    /// Stress \[Pa\].
     pub stress: f64,
-    /// Plastic strain [1].
+    /// Plastic strain \[1\].
     pub plastic_strain: f64,
-    /// Total strain εe + εp = σ/E + εp [1].
+    /// Total strain εe + εp = σ/E + εp \[1\].
     pub total_strain: f64,
-    /// Threshold stress σt at this point [Pa].
+    /// Threshold stress σt at this point \[Pa\].
     pub threshold: f64,
 }
 
-/// Stress–strain path of `cycles` cycles σ1 → σ2 → σ1 with elastic modulus `modulus` [Pa].
+/// Stress–strain path of `cycles` cycles σ1 → σ2 → σ1 with elastic modulus `modulus` \[Pa\].
 /// `numerical = Some(n)`: Eq. 8 by the trapezium rule with n increments on loading (σt
 /// updated after every increment); `None`: the closed form evaluated at `points` stresses
 /// along each loading half (σt frozen at the start of the cycle). Unloading is drawn with

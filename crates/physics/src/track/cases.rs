@@ -4,7 +4,7 @@
 //! bit for bit (`tests/engine_tracks.rs` does exactly that and compares with the files).
 //!
 //! Method (both cases): n i.i.d. standard normal deviates from
-//! [`SplitMix64`](super::random::SplitMix64) + Box–Muller with the case's seed, shifted and
+//! [`SplitMix64`] + Box–Muller with the case's seed, shifted and
 //! scaled to sample mean 0 and sample SD 1 (n − 1 denominator). Then
 //! * case 1: k_i = clamp(m + s·z_i, 60, 132) MN/m (the paper's "modified to give stiffness
 //!   values within the range 60 to 132 MN/m"), with m and s found by fixed-point iteration
@@ -98,7 +98,7 @@ pub fn generate(spec: &CaseSpec) -> Vec<f64> {
     k
 }
 
-/// The file text of a case (what data/tracks/<name>.csv holds).
+/// The file text of a case (what `data/tracks/<name>.csv` holds).
 pub fn file_text(spec: &CaseSpec) -> String {
     let k = generate(spec);
     let (m, s) = mean_sd(&k);

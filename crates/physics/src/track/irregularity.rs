@@ -2,8 +2,8 @@
 //! recording car data, which the paper does not publish).
 //!
 //! A profile is a list of equally spaced samples r(x) of the rail-top level, **downwards
-//! positive** (a dip is positive) [m], with x measured along the track from the first
-//! measured sleeper [m]. Between samples it is interpolated by a Catmull–Rom cubic (C¹, so
+//! positive** (a dip is positive) \[m\], with x measured along the track from the first
+//! measured sleeper \[m\]. Between samples it is interpolated by a Catmull–Rom cubic (C¹, so
 //! the wheel sees no acceleration spikes at sample points); outside the sampled range it is 0.
 //!
 //! Synthetic profiles follow the US Federal Railroad Administration (FRA) vertical-profile
@@ -15,7 +15,7 @@
 //! with A_v = 0.0339 (class 6), 0.2095 (class 5), 0.5376 (class 4) cm²·rad/m. It is taken as a
 //! one-sided spectrum (variance = ∫S dΩ) and synthesised as a sum of `n` harmonics with
 //! wavenumbers evenly spread over the 1–70 m waveband (paper Section 2.3) and random phases
-//! from [`SplitMix64`](super::random::SplitMix64):
+//! from [`SplitMix64`]:
 //! r(x) = Σ √(2·S(Ω_k)·ΔΩ)·cos(Ω_k·x + φ_k).
 
 use serde::{Deserialize, Serialize};
@@ -57,15 +57,15 @@ pub struct SyntheticSpec {
     pub class: FraClass,
     /// Seed of the phases.
     pub seed: u64,
-    /// Shortest and longest wavelength [m] (paper Section 2.3: 1 and 70 m).
+    /// Shortest and longest wavelength \[m\] (paper Section 2.3: 1 and 70 m).
     pub min_wavelength: f64,
     pub max_wavelength: f64,
-    /// Number of harmonics [1].
+    /// Number of harmonics \[1\].
     pub harmonics: usize,
-    /// Sample spacing of the stored profile [m].
+    /// Sample spacing of the stored profile \[m\].
     pub spacing: f64,
     /// Length of the raised-cosine fade-in before the first and fade-out after the last
-    /// measured sleeper [m], ending `taper_offset` metres from them, so that the vehicle can
+    /// measured sleeper \[m\], ending `taper_offset` metres from them, so that the vehicle can
     /// start from static equilibrium on a level rail.
     pub taper_length: f64,
     pub taper_offset: f64,
@@ -89,17 +89,17 @@ impl Default for SyntheticSpec {
     }
 }
 
-/// Largest |sample| a profile file may hold [m] (the engine refuses levels beyond 1 m too).
+/// Largest |sample| a profile file may hold \[m\] (the engine refuses levels beyond 1 m too).
 pub const MAX_IRREGULARITY: f64 = 1.0;
 
-/// A sampled vertical rail profile (downwards positive) [m].
+/// A sampled vertical rail profile (downwards positive) \[m\].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Irregularity {
-    /// Position of the first sample, from the first measured sleeper [m].
+    /// Position of the first sample, from the first measured sleeper \[m\].
     pub x0: f64,
-    /// Sample spacing [m].
+    /// Sample spacing \[m\].
     pub spacing: f64,
-    /// Samples [m], downwards positive.
+    /// Samples \[m\], downwards positive.
     pub values: Vec<f64>,
     /// Where the profile came from (for reports).
     pub source: String,
@@ -116,7 +116,7 @@ impl Irregularity {
         }
     }
 
-    /// Synthetic FRA profile covering the measured length `length` [m] (first to last measured
+    /// Synthetic FRA profile covering the measured length `length` \[m\] (first to last measured
     /// sleeper) and `taper_offset + taper_length` beyond each end.
     pub fn synthetic(spec: &SyntheticSpec, length: f64) -> Result<Self> {
         crate::error::ensure_positive("irregularity.minWavelength", spec.min_wavelength)?;
@@ -272,7 +272,7 @@ impl Irregularity {
         Self::from_csv_text(&text, &path.display().to_string())
     }
 
-    /// r(x) [m] by Catmull–Rom interpolation; 0 outside the samples.
+    /// r(x) \[m\] by Catmull–Rom interpolation; 0 outside the samples.
     pub fn at(&self, x: f64) -> f64 {
         let n = self.values.len();
         if n < 2 {
@@ -299,7 +299,7 @@ impl Irregularity {
         catmull_rom(p0, p1, p2, p3, t)
     }
 
-    /// Standard deviation of the samples [m] (0 for a smooth rail).
+    /// Standard deviation of the samples \[m\] (0 for a smooth rail).
     pub fn std_dev(&self) -> f64 {
         let n = self.values.len();
         if n == 0 {

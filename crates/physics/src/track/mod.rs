@@ -35,7 +35,7 @@ use crate::{Error, Result};
 /// | `soffit_area` | 0.7125 m² | G44 sleeper, 2.5 m long × 0.285 m wide at the base (full soffit; Eq. 14 uses As/2 per rail) |
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct TrackParams {
-    /// Distance between sleepers [m]. FMU: `track.sleeperSpacing`.
+    /// Distance between sleepers \[m\]. FMU: `track.sleeperSpacing`.
     pub sleeper_spacing: f64,
     /// E·I of one rail [N·m²]. FMU: `track.railBendingStiffness`.
     pub rail_bending_stiffness: f64,
@@ -45,11 +45,11 @@ pub struct TrackParams {
     pub pad_stiffness: f64,
     /// Rail pad damping per rail seat [N·s/m]. FMU: `track.padDamping`.
     pub pad_damping: f64,
-    /// Half a sleeper (one rail seat) [kg]. FMU: `track.sleeperMass`.
+    /// Half a sleeper (one rail seat) \[kg\]. FMU: `track.sleeperMass`.
     pub sleeper_mass: f64,
     /// Trackbed (ballast) damping per sleeper end [N·s/m]. FMU: `track.ballastDamping`.
     pub ballast_damping: f64,
-    /// Soffit area of a whole sleeper, As of Eq. 14 [m²]. FMU: `track.soffitArea`.
+    /// Soffit area of a whole sleeper, As of Eq. 14 \[m²\]. FMU: `track.soffitArea`.
     /// The semi-analytical law is very sensitive to it (PAPER-NOTES): σ = Fb/(As/2).
     pub soffit_area: f64,
 }
@@ -130,7 +130,7 @@ pub struct Track {
     pub stiffness: Vec<f64>,
     /// Initial vertical rail irregularity (downwards positive), before scaling.
     pub irregularity: Irregularity,
-    /// Multiplies [`Track::irregularity`] [1]: 1 as packaged, 0 = perfectly smooth rail.
+    /// Multiplies [`Track::irregularity`] \[1\]: 1 as packaged, 0 = perfectly smooth rail.
     /// FMU: `track.irregularityScale`. Settlement feedback is not affected.
     pub irregularity_scale: f64,
     /// How settlement is fed back into the dynamics.
@@ -195,7 +195,7 @@ impl Track {
         self.stiffness.len()
     }
 
-    /// Length from the first to the last measured sleeper [m].
+    /// Length from the first to the last measured sleeper \[m\].
     pub fn length(&self) -> f64 {
         (self.stiffness.len().max(1) - 1) as f64 * self.params.sleeper_spacing
     }
@@ -205,7 +205,7 @@ impl Track {
         self.stiffness.iter().sum::<f64>() / self.stiffness.len().max(1) as f64
     }
 
-    /// Initial irregularity at x (scaled) [m], downwards positive.
+    /// Initial irregularity at x (scaled) \[m\], downwards positive.
     pub fn irregularity_at(&self, x: f64) -> f64 {
         if self.irregularity_scale == 0.0 {
             0.0

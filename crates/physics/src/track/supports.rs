@@ -17,7 +17,7 @@ pub struct Supports {
     /// Rail-pad stiffness [N/m] and damping [N·s/m].
     pub kp: f64,
     pub cp: f64,
-    /// Half-sleeper mass [kg].
+    /// Half-sleeper mass \[kg\].
     pub sleeper_mass: f64,
 }
 
@@ -59,8 +59,8 @@ impl Supports {
         }
     }
 
-    /// Rail-pad force [N] (spring + damper, compression positive) for rail and sleeper
-    /// displacements `w`, `s` [m] and velocities `vw`, `vs` [m/s].
+    /// Rail-pad force \[N\] (spring + damper, compression positive) for rail and sleeper
+    /// displacements `w`, `s` \[m\] and velocities `vw`, `vs` [m/s].
     #[inline]
     pub fn pad_force(&self, w: f64, s: f64, vw: f64, vs: f64) -> f64 {
         self.kp * (w - s) + self.cp * (vw - vs)
