@@ -215,3 +215,47 @@ impl Default for VehicleParams {
         Self::preset(VehiclePreset::Class91)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_static_state_carries_the_static_wheel_load_on_each_wheel() {
+        for preset in [VehiclePreset::Class91, VehiclePreset::Freight] {
+            let v = VehicleParams::preset(preset);
+            let vm = v.matrices();
+            let z = v.static_state([1e-3, 3e-3]);
+            // K·z = f + contact reactions: −P on each wheel (upwards), none on the frame
+            let p = v.static_wheel_load();
+            for r in 0..4 {
+                let kz: f64 = (0..4).map(|s| vm.k[r][s] * z[s]).sum();
+                let reaction = if r >= 2 { -p } else { 0.0 };
+                let scale = if r == 1 { p * v.wheelbase } else { p };
+                assert!(
+                    (kz - vm.f[r] - reaction).abs() < 1e-9 * scale,
+                    "{preset:?} row {r}: {kz} vs {}",
+                    vm.f[r] + reaction
+                );
+            }
+            // K and C symmetric, the frame's rigid bounce with the wheels stretches nothing
+            for r in 0..4 {
+                for s in 0..4 {
+                    assert_eq!(vm.k[r][s], vm.k[s][r]);
+                    assert_eq!(vm.c[r][s], vm.c[s][r]);
+                }
+                let rigid = vm.k[r][0] + vm.k[r][2] + vm.k[r][3];
+                assert!(rigid.abs() < 1e-9 * v.primary_stiffness, "row {r}: {rigid}");
+            }
+            assert_eq!(
+                vm.m,
+                [
+                    v.bogie_mass,
+                    v.bogie_pitch_inertia,
+                    v.wheel_mass(),
+                    v.wheel_mass()
+                ]
+            );
+        }
+    }
+}

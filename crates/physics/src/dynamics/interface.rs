@@ -107,7 +107,7 @@ impl Interface {
         &mut self,
         sys: &mut TrackSystem,
         keff: &mut [f64],
-        nm: &Newmark,
+        newmark: &Newmark,
         mesh: &Mesh,
         win: Window,
         x: &[f64],
@@ -121,7 +121,7 @@ impl Interface {
             let s = mesh.dof_s(sl);
             let on = x[s] > self.base[sl];
             if on != self.active[sl] {
-                self.set_bed(sys, keff, nm, mesh, sl, on);
+                self.set_bed(sys, keff, newmark, mesh, sl, on);
                 changed = true;
             }
         }
@@ -134,7 +134,7 @@ impl Interface {
         &mut self,
         sys: &mut TrackSystem,
         keff: &mut [f64],
-        nm: &Newmark,
+        newmark: &Newmark,
         mesh: &Mesh,
         sl: usize,
         on: bool,
@@ -144,7 +144,7 @@ impl Interface {
         let i = s * (BW + 1);
         sys.k.data[i] = self.kdiag0[sl] + if on { sys.supports.kb[sl] } else { 0.0 };
         sys.c.data[i] = self.cdiag0[sl] + if on { sys.supports.cb } else { 0.0 };
-        keff[i] = nm.effective(sys.k.data[i], sys.m.data[i], sys.c.data[i]);
+        keff[i] = newmark.effective(sys.k.data[i], sys.m.data[i], sys.c.data[i]);
     }
 
     /// Spring bases from the settlement (below the as-built level) and the static
@@ -155,7 +155,7 @@ impl Interface {
         &mut self,
         sys: &mut TrackSystem,
         keff: &mut [f64],
-        nm: &Newmark,
+        newmark: &Newmark,
         mesh: &Mesh,
         tp: &TrackParams,
         settlement: &[f64],
@@ -175,7 +175,7 @@ impl Interface {
             self.base[sl] = settlement[i] - w_seat / sys.supports.kb[sl];
         }
         for sl in 0..mesh.n_sl {
-            self.set_bed(sys, keff, nm, mesh, sl, true);
+            self.set_bed(sys, keff, newmark, mesh, sl, true);
         }
         let nd = mesh.n_dof;
         let whole = Window::whole(mesh);
@@ -185,7 +185,7 @@ impl Interface {
             rhs.fill(0.0);
             self.add_static_loads(sys, mesh, whole, u, rhs);
             fac.solve(rhs);
-            if !self.update_active_set(sys, keff, nm, mesh, whole, rhs, iter) {
+            if !self.update_active_set(sys, keff, newmark, mesh, whole, rhs, iter) {
                 break;
             }
         }

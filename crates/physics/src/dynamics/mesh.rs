@@ -120,3 +120,58 @@ impl Mesh {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mesh() -> Mesh {
+        let solver = SolverParams {
+            elements_per_bay: 3,
+            run_in_sleepers: 4,
+            run_out_sleepers: 2,
+            ..SolverParams::default()
+        };
+        Mesh::new(&Track::uniform(5, 100e6).unwrap(), &solver)
+    }
+
+    #[test]
+    fn dofs_number_every_node_and_sleeper_once_within_the_band() {
+        let m = mesh();
+        assert_eq!((m.n_sl, m.n_nodes), (11, 31));
+        let mut seen = vec![0; m.n_dof];
+        for node in 0..m.n_nodes {
+            seen[m.dof_w(node)] += 1;
+            seen[m.dof_w(node) + 1] += 1;
+        }
+        for sl in 0..m.n_sl {
+            seen[m.dof_s(sl)] += 1;
+            // the sleeper couples to its rail node's w within the band
+            assert!(m.dof_s(sl) - m.dof_w(sl * m.ne) <= BW);
+        }
+        assert!(seen.iter().all(|&n| n == 1), "{seen:?}");
+        // an element's DOFs lie within the band
+        for e in 0..m.n_nodes - 1 {
+            assert!(m.off(e + 1) + 1 - m.off(e) <= BW, "element {e}");
+        }
+        assert_eq!(m.dof_range(0, m.n_sl - 1), (0, m.n_dof));
+    }
+
+    #[test]
+    fn points_and_nearest_sleepers() {
+        let m = mesh();
+        // measured sleeper 2 is at x = 2a, on node (n_in + 2)·ne
+        let x = 2.0 * m.a;
+        let pt = m.point(x);
+        let w = m.dof_w((m.n_in + 2) * m.ne);
+        let at_node: f64 = (0..4).filter(|&i| pt.dofs[i] == w).map(|i| pt.n[i]).sum();
+        assert!((at_node - 1.0).abs() < 1e-12, "{pt:?}");
+        let mut u = vec![0.0; m.n_dof];
+        u[w] = 2.5;
+        assert!((pt.dot(&u) - 2.5).abs() < 1e-12);
+        assert_eq!(m.nearest_measured(x + 0.4 * m.a), Some(2));
+        assert_eq!(m.nearest_measured(x + 0.6 * m.a), Some(3));
+        assert_eq!(m.nearest_measured(-0.6 * m.a), None);
+        assert_eq!(m.nearest_measured(4.6 * m.a), None);
+    }
+}

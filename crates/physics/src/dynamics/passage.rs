@@ -55,9 +55,9 @@ pub struct Passage {
     pub(super) mfull: FullBand4,
     pub(super) keff: Banded,
     pub(super) fac: BandedLdl,
-    pub(super) nm: Newmark,
+    pub(super) newmark: Newmark,
     pub(super) n_steps: usize,
-    pub(super) vm: VehicleMatrices,
+    pub(super) vehicle_mat: VehicleMatrices,
     /// Inverse of the vehicle's effective stiffness.
     pub(super) kv_inv: [[f64; 4]; 4],
     // time and geometry of the passage in progress
@@ -82,7 +82,7 @@ pub struct Passage {
     // scratch (never reallocated in the time loop)
     pub(super) p: Vec<f64>,
     pub(super) rhs: Vec<f64>,
-    pub(super) comp: Compliance,
+    pub(super) compliance: Compliance,
     pub(super) peaks: Peaks,
 }
 
@@ -127,9 +127,9 @@ impl Passage {
             fac: BandedLdl::with_capacity(nd, BW),
             mfull: FullBand4::from_banded(&sys.m),
             sys,
-            nm: Newmark::default(),
+            newmark: Newmark::default(),
             n_steps: 0,
-            vm: vehicle.matrices(),
+            vehicle_mat: vehicle.matrices(),
             kv_inv: [[0.0; 4]; 4],
             speed: vehicle.speed,
             next_speed: vehicle.speed,
@@ -149,7 +149,7 @@ impl Passage {
             p: vec![0.0; nd],
             rhs: vec![0.0; nd],
             // Largest window the run can need (the columns are allocated once).
-            comp: Compliance::new(integrated_dofs(&mesh, solver, vehicle)),
+            compliance: Compliance::new(integrated_dofs(&mesh, solver, vehicle)),
             peaks: Peaks::default(),
             mesh,
         };
@@ -170,18 +170,18 @@ impl Passage {
             ));
         }
         self.n_steps = n as usize;
-        self.nm = Newmark::new(dur / n);
-        let (nm, sys) = (&self.nm, &self.sys);
+        self.newmark = Newmark::new(dur / n);
+        let (newmark, sys) = (&self.newmark, &self.sys);
         for i in 0..self.keff.data.len() {
-            self.keff.data[i] = nm.effective(sys.k.data[i], sys.m.data[i], sys.c.data[i]);
+            self.keff.data[i] = newmark.effective(sys.k.data[i], sys.m.data[i], sys.c.data[i]);
         }
-        let vm = &self.vm;
+        let veh = &self.vehicle_mat;
         let mut kve = [[0.0; 4]; 4];
         for r in 0..4 {
             for s in 0..4 {
-                kve[r][s] = vm.k[r][s] + nm.c1 * vm.c[r][s];
+                kve[r][s] = veh.k[r][s] + newmark.c1 * veh.c[r][s];
             }
-            kve[r][r] += nm.c0 * vm.m[r];
+            kve[r][r] += newmark.c0 * veh.m[r];
         }
         self.kv_inv = invert4(kve)
             .ok_or_else(|| Error::Numerical("vehicle effective stiffness is singular".into()))?;
@@ -246,7 +246,7 @@ impl Passage {
         self.iface.self_weight_state(
             &mut self.sys,
             &mut self.keff.data,
-            &self.nm,
+            &self.newmark,
             &self.mesh,
             &self.track.params,
             &self.settlement,
@@ -319,11 +319,11 @@ impl Passage {
 
     /// Simulation time one passage takes \[s\] (= n_steps · dt).
     pub fn duration(&self) -> f64 {
-        self.n_steps as f64 * self.nm.dt
+        self.n_steps as f64 * self.newmark.dt
     }
     /// Internal time step \[s\].
     pub fn dt(&self) -> f64 {
-        self.nm.dt
+        self.newmark.dt
     }
     pub fn n_steps(&self) -> usize {
         self.n_steps
@@ -407,10 +407,10 @@ impl Passage {
     fn step_once(&mut self, xl: f64, xt: f64, iter: usize) -> Result<bool> {
         let win = self.win;
         let (d0, d1) = (win.d0, win.d1);
-        let nm = self.nm;
+        let newmark = self.newmark;
         // Right-hand side: M·(c0 u + c2 v + c3 a) + C·(c1 u + c4 v + c5 a), block d0..d1.
         for i in d0..d1 {
-            self.p[i] = nm.inertia(self.u[i], self.v[i], self.acc[i]);
+            self.p[i] = newmark.inertia(self.u[i], self.v[i], self.acc[i]);
         }
         self.mfull.mul_block(&self.p, &mut self.rhs, d0, d1);
         // Dampers: the pad between rail node and sleeper, the trackbed under the sleeper.
@@ -420,8 +420,8 @@ impl Passage {
             let s = self.mesh.dof_s(sl);
             let w = s - 2;
             debug_assert_eq!(w, self.mesh.dof_w(sl * ne));
-            let qs = nm.damping(self.u[s], self.v[s], self.acc[s]);
-            let qw = nm.damping(self.u[w], self.v[w], self.acc[w]);
+            let qs = newmark.damping(self.u[s], self.v[s], self.acc[s]);
+            let qw = newmark.damping(self.u[w], self.v[w], self.acc[w]);
             let fp = sup.cp * (qw - qs);
             let cb = if self.iface.active[sl] { sup.cb } else { 0.0 };
             self.rhs[w] += fp;
@@ -442,25 +442,25 @@ impl Passage {
         let mut slot = [0usize; 4];
         for m in 0..4 {
             slot[m] = self
-                .comp
+                .compliance
                 .ensure_node(nodes[m], &nodes, self.step, &self.fac, &self.mesh, d0, d1);
         }
         // Column of the inverse for wheel k's local DOF b (w1, θ1, w2, θ2 of its element).
         let mut offs = [0usize; 8];
         for k in 0..2 {
             for b in 0..4 {
-                offs[4 * k + b] = self.comp.offset(slot[2 * k + b / 2], b % 2);
+                offs[4 * k + b] = self.compliance.offset(slot[2 * k + b / 2], b % 2);
             }
         }
-        let gm = self.comp.point_matrix(&pts, &offs, d0);
+        let gm = self.compliance.point_matrix(&pts, &offs, d0);
         let wp = [pts[0].dot(&self.rhs), pts[1].dot(&self.rhs)];
         // Vehicle prediction without contact forces.
-        let vm = &self.vm;
-        let mut rv = vm.f;
+        let veh = &self.vehicle_mat;
+        let mut rv = veh.f;
         for r in 0..4 {
-            rv[r] += vm.m[r] * nm.inertia(self.zu[r], self.zv[r], self.za[r]);
+            rv[r] += veh.m[r] * newmark.inertia(self.zu[r], self.zv[r], self.za[r]);
             for s in 0..4 {
-                rv[r] += vm.c[r][s] * nm.damping(self.zu[s], self.zv[s], self.za[s]);
+                rv[r] += veh.c[r][s] * newmark.damping(self.zu[s], self.zv[s], self.za[s]);
             }
         }
         let mut zp = [0.0; 4];
@@ -499,7 +499,7 @@ impl Passage {
             }
         }
         {
-            let cols = self.comp.columns();
+            let cols = self.compliance.columns();
             let cl: [&[f64]; 8] = std::array::from_fn(|m| &cols[offs[m]..offs[m] + nw]);
             for (i, r) in self.rhs[d0..d1].iter_mut().enumerate() {
                 let mut x = *r;
@@ -522,11 +522,11 @@ impl Passage {
             .zip(v.iter_mut())
             .zip(acc.iter_mut())
         {
-            nm.advance(*un, ui, vi, ai);
+            newmark.advance(*un, ui, vi, ai);
         }
         for r in 0..4 {
             let zn = zp[r] - self.kv_inv[r][2] * f[0] - self.kv_inv[r][3] * f[1];
-            nm.advance(zn, &mut self.zu[r], &mut self.zv[r], &mut self.za[r]);
+            newmark.advance(zn, &mut self.zu[r], &mut self.zv[r], &mut self.za[r]);
         }
         self.force = f;
         self.step += 1;
@@ -546,7 +546,7 @@ impl Passage {
         self.iface.update_active_set(
             &mut self.sys,
             &mut self.keff.data,
-            &self.nm,
+            &self.newmark,
             &self.mesh,
             self.win,
             &self.rhs,
@@ -642,7 +642,7 @@ impl Passage {
     /// Leading and trailing wheel position after `step` steps.
     #[inline]
     fn wheel_positions(&self, step: usize) -> (f64, f64) {
-        let xl = self.x_lead0 + self.speed * (step as f64 * self.nm.dt);
+        let xl = self.x_lead0 + self.speed * (step as f64 * self.newmark.dt);
         (xl, xl - self.vehicle.wheelbase)
     }
 
@@ -659,14 +659,14 @@ impl Passage {
 
     /// Factorise the effective stiffness of the window; the column cache starts empty.
     pub(super) fn factor_window(&mut self) -> Result<()> {
-        if self.win.dofs() > self.comp.capacity() {
+        if self.win.dofs() > self.compliance.capacity() {
             return Err(Error::Numerical(format!(
                 "window of {} DOFs exceeds its capacity {}",
                 self.win.dofs(),
-                self.comp.capacity()
+                self.compliance.capacity()
             )));
         }
-        self.comp.clear();
+        self.compliance.clear();
         self.fac.factor_block(&self.keff, self.win.d0, self.win.d1)
     }
 
@@ -721,7 +721,7 @@ impl Passage {
         self.peaks.end_step(self.step, lost);
         if self.peaks.wants_sample(self.step) {
             let sample = HistorySample {
-                t: self.step as f64 * self.nm.dt,
+                t: self.step as f64 * self.newmark.dt,
                 x_lead: xl,
                 contact_force: self.force,
                 rail_deflection: [self.rail_deflection(xl), self.rail_deflection(xt)],

@@ -57,7 +57,7 @@ impl Passage {
         }
         let speed_changed = st.speed != self.speed;
         self.speed = st.speed;
-        if speed_changed || self.nm.dt == 0.0 {
+        if speed_changed || self.newmark.dt == 0.0 {
             self.set_time_step()?;
         }
         if st.step > self.n_steps {
@@ -82,7 +82,7 @@ impl Passage {
                 self.iface.set_bed(
                     &mut self.sys,
                     &mut self.keff.data,
-                    &self.nm,
+                    &self.newmark,
                     &self.mesh,
                     sl,
                     on,

@@ -113,3 +113,55 @@ pub fn couple_ahead(k: &Banded, u: &[f64], rhs: &mut [f64], d0: usize, d1: usize
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::track::Track;
+    use crate::vehicle::VehiclePreset;
+
+    #[test]
+    fn the_window_only_advances_and_stays_within_its_capacity() {
+        let track = Track::uniform(40, 100e6).unwrap();
+        let vehicle = VehicleParams::preset(VehiclePreset::Class91);
+        let solver = SolverParams::default();
+        let mesh = Mesh::new(&track, &solver);
+        let cap = integrated_dofs(&mesh, &solver, &vehicle);
+        assert!(cap < mesh.n_dof);
+        let start = -solver.lead_in;
+        let (ws, we) = Window::required(&mesh, &solver, start, start - vehicle.wheelbase);
+        let mut win = Window::new(&mesh, ws, we);
+        let mut moves = 0;
+        let end = track.length() + solver.lead_out + vehicle.wheelbase;
+        let mut xl = start;
+        while xl <= end {
+            let (ws, we) = Window::required(&mesh, &solver, xl, xl - vehicle.wheelbase);
+            if win.must_move(ws, we) {
+                let next = win.advanced(&mesh, ws, we);
+                assert!(next.first >= win.first && next.last >= win.last);
+                assert!(next.first <= ws && next.last >= we);
+                if we > win.last {
+                    // the slack ahead
+                    assert_eq!(next.last, (we + WINDOW_SLACK).min(mesh.n_sl - 1));
+                }
+                assert_eq!((next.d0, next.d1), mesh.dof_range(next.first, next.last));
+                win = next;
+                moves += 1;
+            }
+            assert!(win.dofs() <= cap, "{win:?} over {cap}");
+            xl += 0.01;
+        }
+        // it moved with the wheels all the way to the end of the rail
+        assert!(moves > 0);
+        assert_eq!(win.last, mesh.n_sl - 1);
+        let whole = SolverParams {
+            window: false,
+            ..solver
+        };
+        assert_eq!(
+            Window::required(&mesh, &whole, 0.0, 0.0),
+            (0, mesh.n_sl - 1)
+        );
+        assert_eq!(integrated_dofs(&mesh, &whole, &vehicle), mesh.n_dof);
+    }
+}

@@ -66,3 +66,39 @@ impl Supports {
         self.kp * (w - s) + self.cp * (vw - vs)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pads_couple_rail_and_sleeper_and_the_trackbed_grounds_the_sleeper() {
+        let track = Track::with_stiffness(vec![50e6, 150e6]).unwrap();
+        let sup = Supports::new(&track, 2, 5);
+        assert_eq!(sup.kb, vec![100e6, 100e6, 50e6, 150e6, 100e6]);
+        // one sleeper's DOFs: w = 2 sl, s = 2 sl + 1
+        let n = 10;
+        let (mut k, mut c, mut m) = (
+            Banded::zeros(n, 4),
+            Banded::zeros(n, 4),
+            Banded::zeros(n, 4),
+        );
+        sup.assemble(&mut k, &mut c, &mut m, |sl| (2 * sl, 2 * sl + 1));
+        let tp = &track.params;
+        for sl in 0..5 {
+            let (w, s) = (2 * sl, 2 * sl + 1);
+            // a rigid unit displacement of rail and sleeper compresses only the trackbed
+            let rigid = |a: &Banded, i: usize| a.get(i, w) + a.get(i, s);
+            assert_eq!(rigid(&k, w), 0.0);
+            assert_eq!(rigid(&k, s), sup.kb[sl]);
+            assert_eq!(rigid(&c, w), 0.0);
+            assert_eq!(rigid(&c, s), tp.ballast_damping);
+            assert_eq!(k.get(w, s), -tp.pad_stiffness);
+            assert_eq!(m.get(s, s), tp.sleeper_mass);
+            assert_eq!(m.get(w, w), 0.0);
+        }
+        // pad compression: rail down relative to the sleeper
+        let f = sup.pad_force(2e-4, 1e-4, 0.01, 0.0);
+        assert!((f - (tp.pad_stiffness * 1e-4 + tp.pad_damping * 0.01)).abs() < 1e-9);
+    }
+}
