@@ -44,6 +44,7 @@ impl Compliance {
     /// Slot holding the inverse's columns for node `node` (computed if missing; `keep` are
     /// the nodes in use this step, never evicted). `step` ages the slots; `d0..d1` is the
     /// window `fac` factorises.
+    #[inline]
     #[allow(clippy::too_many_arguments)]
     pub fn ensure_node(
         &mut self,

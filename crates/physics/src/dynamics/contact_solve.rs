@@ -8,6 +8,7 @@ use crate::contact::{hertz_force, hertz_slope};
 /// Newton's method on F = h(δp − A·F), 2 unknowns, from `f` (the forces of the last step),
 /// Hertz constant `ch`, until the forces change by at most `tol` [N]; None if it does not
 /// converge in 100 iterations.
+#[inline]
 pub fn solve_contact(
     ch: f64,
     tol: f64,

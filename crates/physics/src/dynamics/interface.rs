@@ -78,6 +78,7 @@ impl Interface {
 
     /// Right-hand-side terms of the self-weight, the spring bases of the window's active
     /// sleepers and the coupling to the (frozen or resting) track outside the window.
+    #[inline]
     pub fn add_static_loads(
         &self,
         sys: &TrackSystem,
@@ -102,6 +103,7 @@ impl Interface {
     /// (compression ⇔ active). Returns whether any changed (never when the interface is
     /// off). After `MAX_ACTIVE_SET_ITER − 1` attempts the state is accepted as it is (no
     /// chattering).
+    #[inline]
     #[allow(clippy::too_many_arguments)]
     pub fn update_active_set(
         &mut self,

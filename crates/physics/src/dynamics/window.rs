@@ -49,6 +49,7 @@ impl Window {
     }
 
     /// The sleeper range the window must cover for these wheel positions.
+    #[inline]
     pub fn required(mesh: &Mesh, solver: &SolverParams, xl: f64, xt: f64) -> (usize, usize) {
         let last = mesh.n_sl - 1;
         if !solver.window {
@@ -95,6 +96,7 @@ pub fn integrated_dofs(mesh: &Mesh, solver: &SolverParams, vehicle: &VehiclePara
 
 /// Frozen DOFs behind the window act on it through their static coupling:
 /// rhs_i −= K_ij u_j for the window's first DOFs i and the DOFs j < d0 in the band.
+#[inline]
 pub fn couple_behind(k: &Banded, u: &[f64], rhs: &mut [f64], d0: usize, d1: usize) {
     for i in d0..(d0 + BW).min(d1) {
         for j in i.saturating_sub(BW)..d0 {
@@ -105,6 +107,7 @@ pub fn couple_behind(k: &Banded, u: &[f64], rhs: &mut [f64], d0: usize, d1: usiz
 
 /// The track ahead of the window acts on it through its static coupling:
 /// rhs_i −= K_ij u_j for the window's last DOFs i and the DOFs j ≥ d1 in the band.
+#[inline]
 pub fn couple_ahead(k: &Banded, u: &[f64], rhs: &mut [f64], d0: usize, d1: usize) {
     let n = k.n;
     for i in d1.saturating_sub(BW).max(d0)..d1 {
