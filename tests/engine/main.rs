@@ -3,6 +3,7 @@
 //!
 //! One test binary for the whole group (modules below); `cargo test --test engine MODULE::` runs one.
 
+mod analytical;
 mod boef;
 mod contact;
 mod convergence;

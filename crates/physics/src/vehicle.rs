@@ -23,11 +23,11 @@ use crate::{Error, Result, GRAVITY};
 pub struct VehicleParams {
     /// Running speed [m/s].
     pub speed: f64,
-    /// Mass per axle [kg]; static wheel load = axle_load·g/2.
+    /// Mass per axle \[kg\]; static wheel load = axle_load·g/2.
     pub axle_load: f64,
-    /// Unsprung mass per wheelset [kg]; each modelled wheel carries half.
+    /// Unsprung mass per wheelset \[kg\]; each modelled wheel carries half.
     pub unsprung_mass: f64,
-    /// Half the bogie frame mass [kg].
+    /// Half the bogie frame mass \[kg\].
     pub bogie_mass: f64,
     /// Half the bogie frame pitch inertia [kg·m²].
     pub bogie_pitch_inertia: f64,
@@ -35,7 +35,7 @@ pub struct VehicleParams {
     pub primary_stiffness: f64,
     /// Primary suspension damping per wheel [N·s/m].
     pub primary_damping: f64,
-    /// Distance between the two wheels [m].
+    /// Distance between the two wheels \[m\].
     pub wheelbase: f64,
     /// Wheel–rail contact.
     pub contact: ContactParams,
@@ -114,17 +114,17 @@ impl VehicleParams {
         }
     }
 
-    /// Static wheel load P = axle_load·g/2 [N].
+    /// Static wheel load P = axle_load·g/2 \[N\].
     pub fn static_wheel_load(&self) -> f64 {
         self.axle_load * GRAVITY / 2.0
     }
 
-    /// Mass of one modelled wheel (half a wheelset) [kg].
+    /// Mass of one modelled wheel (half a wheelset) \[kg\].
     pub fn wheel_mass(&self) -> f64 {
         0.5 * self.unsprung_mass
     }
 
-    /// Constant downward force of the car body on the half bogie [N]:
+    /// Constant downward force of the car body on the half bogie \[N\]:
     /// 2P − g·(bogie_mass + unsprung_mass).
     pub fn body_force(&self) -> f64 {
         2.0 * self.static_wheel_load() - GRAVITY * (self.bogie_mass + self.unsprung_mass)
@@ -181,9 +181,118 @@ impl VehicleParams {
     }
 }
 
+/// The half bogie's matrices (paper Section 4.1), DOFs [z_b, φ, z_1, z_2] downwards
+/// positive: mass, primary stiffness and damping, and the constant loads (car body share
+/// and self-weight).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VehicleMatrices {
+    /// Diagonal mass [kg, kg·m²].
+    pub m: [f64; 4],
+    pub k: [[f64; 4]; 4],
+    pub c: [[f64; 4]; 4],
+    /// Constant downward loads [N, N·m].
+    pub f: [f64; 4],
+}
+
+impl VehicleParams {
+    /// Mass, stiffness, damping and constant loads of the half bogie; primary spring i
+    /// (wheel i, at l_i = ±wheelbase/2 from the frame's centre) stretches by
+    /// e_i = z_b + l_i φ − z_i.
+    #[allow(clippy::needless_range_loop)] // b_r b_s, as the formula reads
+    pub fn matrices(&self) -> VehicleMatrices {
+        let l = [0.5 * self.wheelbase, -0.5 * self.wheelbase];
+        let mut k = [[0.0; 4]; 4];
+        let mut c = [[0.0; 4]; 4];
+        for (i, &li) in l.iter().enumerate() {
+            let b = {
+                let mut b = [1.0, li, 0.0, 0.0];
+                b[2 + i] = -1.0;
+                b
+            };
+            for r in 0..4 {
+                for s in 0..4 {
+                    k[r][s] += self.primary_stiffness * b[r] * b[s];
+                    c[r][s] += self.primary_damping * b[r] * b[s];
+                }
+            }
+        }
+        let mw = self.wheel_mass();
+        VehicleMatrices {
+            m: [self.bogie_mass, self.bogie_pitch_inertia, mw, mw],
+            k,
+            c,
+            f: [
+                self.body_force() + self.bogie_mass * GRAVITY,
+                0.0,
+                mw * GRAVITY,
+                mw * GRAVITY,
+            ],
+        }
+    }
+
+    /// Static state [z_b, φ, z_1, z_2] with the wheels at `zw` \[m\]: each primary spring
+    /// carries half the frame's constant load (statically determinate half bogie).
+    pub fn static_state(&self, zw: [f64; 2]) -> [f64; 4] {
+        let q = 0.5 * self.matrices().f[0];
+        let e = q / self.primary_stiffness;
+        let zb1 = zw[0] + e;
+        let zb2 = zw[1] + e;
+        [
+            0.5 * (zb1 + zb2),
+            (zb1 - zb2) / self.wheelbase,
+            zw[0],
+            zw[1],
+        ]
+    }
+}
+
 impl Default for VehicleParams {
     /// The Class 91 preset.
     fn default() -> Self {
         Self::preset(VehiclePreset::Class91)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_static_state_carries_the_static_wheel_load_on_each_wheel() {
+        for preset in [VehiclePreset::Class91, VehiclePreset::Freight] {
+            let v = VehicleParams::preset(preset);
+            let vm = v.matrices();
+            let z = v.static_state([1e-3, 3e-3]);
+            // K·z = f + contact reactions: −P on each wheel (upwards), none on the frame
+            let p = v.static_wheel_load();
+            for r in 0..4 {
+                let kz: f64 = (0..4).map(|s| vm.k[r][s] * z[s]).sum();
+                let reaction = if r >= 2 { -p } else { 0.0 };
+                let scale = if r == 1 { p * v.wheelbase } else { p };
+                assert!(
+                    (kz - vm.f[r] - reaction).abs() < 1e-9 * scale,
+                    "{preset:?} row {r}: {kz} vs {}",
+                    vm.f[r] + reaction
+                );
+            }
+            // K and C symmetric, the frame's rigid bounce with the wheels stretches nothing
+            for r in 0..4 {
+                for s in 0..4 {
+                    assert_eq!(vm.k[r][s], vm.k[s][r]);
+                    assert_eq!(vm.c[r][s], vm.c[s][r]);
+                }
+                let rigid = vm.k[r][0] + vm.k[r][2] + vm.k[r][3];
+                assert!(rigid.abs() < 1e-9 * v.primary_stiffness, "row {r}: {rigid}");
+            }
+            assert_eq!(
+                vm.m,
+                [
+                    v.bogie_mass,
+                    v.bogie_pitch_inertia,
+                    v.wheel_mass(),
+                    v.wheel_mass()
+                ]
+            );
+        }
     }
 }

@@ -9,6 +9,7 @@ pub mod beam;
 pub mod cases;
 pub mod irregularity;
 pub mod random;
+pub mod supports;
 
 use serde::{Deserialize, Serialize};
 
@@ -36,7 +37,7 @@ use crate::{Error, Result};
 /// | `soffit_area` | 0.7125 m² | G44 sleeper, 2.5 m long × 0.285 m wide at the base (full soffit; Eq. 14 uses As/2 per rail) |
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct TrackParams {
-    /// Distance between sleepers [m].
+    /// Distance between sleepers \[m\].
     pub sleeper_spacing: f64,
     /// E·I of one rail [N·m²].
     pub rail_bending_stiffness: f64,
@@ -46,11 +47,11 @@ pub struct TrackParams {
     pub pad_stiffness: f64,
     /// Rail pad damping per rail seat [N·s/m].
     pub pad_damping: f64,
-    /// Half a sleeper (one rail seat) [kg].
+    /// Half a sleeper (one rail seat) \[kg\].
     pub sleeper_mass: f64,
     /// Trackbed (ballast) damping per sleeper end [N·s/m].
     pub ballast_damping: f64,
-    /// Soffit area of a whole sleeper, As of Eq. 14 [m²].
+    /// Soffit area of a whole sleeper, As of Eq. 14 \[m²\].
     /// The semi-analytical law is very sensitive to it (PAPER-NOTES): σ = Fb/(As/2).
     pub soffit_area: f64,
 }
@@ -175,7 +176,7 @@ pub struct Track {
     pub stiffness: Vec<f64>,
     /// Initial vertical rail irregularity (downwards positive), before scaling.
     pub irregularity: Irregularity,
-    /// Multiplies [`Track::irregularity`] [1]: 1 as packaged, 0 = perfectly smooth rail.
+    /// Multiplies [`Track::irregularity`] \[1\]: 1 as packaged, 0 = perfectly smooth rail.
     /// Settlement feedback is not affected.
     pub irregularity_scale: f64,
     /// How settlement is fed back into the dynamics.
@@ -240,7 +241,7 @@ impl Track {
         self.stiffness.len()
     }
 
-    /// Length from the first to the last measured sleeper [m].
+    /// Length from the first to the last measured sleeper \[m\].
     pub fn length(&self) -> f64 {
         (self.stiffness.len().max(1) - 1) as f64 * self.params.sleeper_spacing
     }
@@ -250,7 +251,7 @@ impl Track {
         self.stiffness.iter().sum::<f64>() / self.stiffness.len().max(1) as f64
     }
 
-    /// Initial irregularity at x (scaled) [m], downwards positive.
+    /// Initial irregularity at x (scaled) \[m\], downwards positive.
     pub fn irregularity_at(&self, x: f64) -> f64 {
         if self.irregularity_scale == 0.0 {
             0.0
