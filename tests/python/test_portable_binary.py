@@ -128,4 +128,4 @@ def test_a_panic_in_the_binary_is_caught(default_fmu, tmp_path):
         capture_output=True, text=True, env={**os.environ, "RUST_BACKTRACE": "0"})
     assert run.returncode == 0, f"the process died (exit {run.returncode}):\n{run.stdout}\n{run.stderr}"
     assert "returned NULL" in run.stdout, run.stdout
-    assert "fmi2Instantiate: internal error (runInSleepers = 3000000000" in run.stdout, run.stdout
+    assert "fmi2Instantiate: internal error (solver.runInSleepers = 3000000000" in run.stdout, run.stdout
