@@ -332,6 +332,73 @@ fn yes(b: bool) -> &'static str {
     }
 }
 
+/// The magnitude below which a settlement or a standard deviation between sleepers is noise
+/// for the comparisons of two figures (0.01 mm): far below what the paper's figures resolve
+/// and below what the laws' constants pin down.
+pub const NOISE_FLOOR: f64 = 0.01e-3;
+/// "grows": the last figure at least this fraction (20 %) above the first.
+pub const GROWTH_MIN: f64 = 0.20;
+/// "A above B": A at least this fraction (10 %) above B.
+pub const MARGIN_MIN: f64 = 0.10;
+
+/// The verdict of a comparison of two figures: a clear yes, a clear no, or a difference too
+/// small (or magnitudes too close to zero) to call either way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    Yes,
+    No,
+    NotSignificant,
+}
+
+impl Verdict {
+    pub fn label(self) -> &'static str {
+        match self {
+            Verdict::Yes => "yes",
+            Verdict::No => "**no**",
+            Verdict::NotSignificant => "not significant",
+        }
+    }
+}
+
+/// Does a figure grow from `first` to `last`? Yes for growth of at least [`GROWTH_MIN`]
+/// with `last` at or above [`NOISE_FLOOR`]; no for a fall of as much (last ≤ first / 1.2)
+/// with `first` at or above the floor; otherwise not significant.
+pub fn grows(first: f64, last: f64) -> Verdict {
+    if last >= NOISE_FLOOR && last >= (1.0 + GROWTH_MIN) * first {
+        Verdict::Yes
+    } else if first >= NOISE_FLOOR && first >= (1.0 + GROWTH_MIN) * last {
+        Verdict::No
+    } else {
+        Verdict::NotSignificant
+    }
+}
+
+/// Is `a` above `b`? Only with both at or above [`NOISE_FLOOR`]: yes for `a` at least
+/// [`MARGIN_MIN`] above `b`, no for `b` as much above `a`, otherwise not significant.
+pub fn above(a: f64, b: f64) -> Verdict {
+    if a < NOISE_FLOOR || b < NOISE_FLOOR {
+        Verdict::NotSignificant
+    } else if a >= (1.0 + MARGIN_MIN) * b {
+        Verdict::Yes
+    } else if b >= (1.0 + MARGIN_MIN) * a {
+        Verdict::No
+    } else {
+        Verdict::NotSignificant
+    }
+}
+
+/// The rules of [`grows`] and [`above`], stated under every comparison table.
+pub fn comparison_rules() -> String {
+    format!(
+        "\"grows\" is yes only for a rise of at least {:.0} % from the first to the last save with the last at or above {} mm (no for a fall of as much); \"A above B\" is yes only for A at least {:.0} % above B with both at or above {} mm (no for B as much above A); anything else is \"not significant\": below {} mm a settlement or a standard deviation is noise.",
+        100.0 * GROWTH_MIN,
+        NOISE_FLOOR * 1e3,
+        100.0 * MARGIN_MIN,
+        NOISE_FLOOR * 1e3,
+        NOISE_FLOOR * 1e3,
+    )
+}
+
 /// The table's note of a run: a few words, its full explanation added to `notes` (printed
 /// under the table, numbered) so that the table never cuts a sentence.
 fn note(s: &Summary, notes: &mut Vec<String>) -> String {
@@ -510,10 +577,10 @@ pub fn comparison(
             ) else {
                 continue;
             };
-            let (claim, ok) = if case == "case1" {
-                ("Class 91 above freight at site 1", c > f)
+            let (claim, verdict) = if case == "case1" {
+                ("Class 91 above freight at site 1", above(c, f))
             } else {
-                ("freight above Class 91 at site 2", f > c)
+                ("freight above Class 91 at site 2", above(f, c))
             };
             let _ = writeln!(
                 s,
@@ -521,7 +588,7 @@ pub fn comparison(
                 l.label(),
                 mm(c),
                 mm(f),
-                yes(ok)
+                verdict.label()
             );
         }
     }
@@ -557,10 +624,11 @@ pub fn comparison(
                     .collect();
                 sds.push((n, crate::stepper::stats(&v).2));
             }
-            // Growing: never falling, and at least 10 % more at the end than at the first save.
-            let growing = sds.len() >= 2
-                && sds.windows(2).all(|w| w[1].1 >= w[0].1)
-                && sds[sds.len() - 1].1 >= 1.1 * sds[0].1;
+            // From the first save to the last (`grows`: the rules under the table).
+            let verdict = match (sds.first(), sds.last()) {
+                (Some(a), Some(b)) if sds.len() >= 2 => grows(a.1, b.1),
+                _ => Verdict::NotSignificant,
+            };
             let txt: Vec<String> = sds
                 .iter()
                 .map(|(n, sd)| format!("{} at {n}", mm(*sd)))
@@ -570,13 +638,61 @@ pub fn comparison(
                 "| scatter between sleepers grows with N (semi-analytical, {}) | SD {} mm | {} |",
                 v.label(),
                 txt.join(", "),
-                yes(growing)
+                verdict.label()
             );
         }
     }
     let _ = writeln!(
         s,
-        "\n\"agrees\" is judged loosely (the paper gives magnitudes read off figures): Fröhling < 0.25 mm, Sato / semi-analytical mean between 0.2 and 4 mm, the 320 000-cycle ratios within 2–4.5× (mean) and 4–9× (max). Notes on the differences: docs/master.md."
+        "\n\"agrees\" is judged loosely (the paper gives magnitudes read off figures): Fröhling < 0.25 mm, Sato / semi-analytical mean between 0.2 and 4 mm, the 320 000-cycle ratios within 2–4.5× (mean) and 4–9× (max). {} Notes on the differences: docs/master.md.",
+        comparison_rules()
     );
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const MM: f64 = 1e-3;
+
+    #[test]
+    fn grows_needs_twenty_percent_above_the_floor() {
+        // Just below and just above the growth threshold, well above the floor.
+        assert_eq!(grows(0.1 * MM, 0.119 * MM), Verdict::NotSignificant);
+        assert_eq!(grows(0.1 * MM, 0.121 * MM), Verdict::Yes);
+        // The same growth just below and just above the floor.
+        assert_eq!(grows(0.0081 * MM, 0.0099 * MM), Verdict::NotSignificant);
+        assert_eq!(grows(0.0081 * MM, 0.0101 * MM), Verdict::Yes);
+        // Noise of the case-1 table: 2.1e-3 -> 2.7e-3 mm is far below the floor.
+        assert_eq!(grows(2.11e-3 * MM, 2.73e-3 * MM), Verdict::NotSignificant);
+        // A fall of as much is a no, just below and just above the threshold.
+        assert_eq!(grows(0.121 * MM, 0.1 * MM), Verdict::No);
+        assert_eq!(grows(0.119 * MM, 0.1 * MM), Verdict::NotSignificant);
+        assert_eq!(grows(0.0121 * MM, 0.0099 * MM), Verdict::No);
+        assert_eq!(grows(0.0099 * MM, 0.0081 * MM), Verdict::NotSignificant);
+    }
+
+    #[test]
+    fn above_needs_ten_percent_with_both_above_the_floor() {
+        assert_eq!(above(1.09 * MM, 1.0 * MM), Verdict::NotSignificant);
+        assert_eq!(above(1.11 * MM, 1.0 * MM), Verdict::Yes);
+        assert_eq!(above(1.0 * MM, 1.11 * MM), Verdict::No);
+        assert_eq!(above(1.0 * MM, 1.09 * MM), Verdict::NotSignificant);
+        // The smaller one just below and just above the floor.
+        assert_eq!(above(1.0 * MM, 0.0099 * MM), Verdict::NotSignificant);
+        assert_eq!(above(1.0 * MM, 0.0101 * MM), Verdict::Yes);
+        assert_eq!(above(0.0099 * MM, 1.0 * MM), Verdict::NotSignificant);
+        assert_eq!(above(0.0101 * MM, 1.0 * MM), Verdict::No);
+        // Noise of the case-1 table: 3.3e-4 mm above 4.2e-5 mm.
+        assert_eq!(above(3.32e-4 * MM, 4.16e-5 * MM), Verdict::NotSignificant);
+    }
+
+    #[test]
+    fn the_rules_state_the_thresholds() {
+        let r = comparison_rules();
+        for s in ["20 %", "10 %", "0.01 mm", "not significant"] {
+            assert!(r.contains(s), "{s} missing from: {r}");
+        }
+    }
 }
