@@ -421,3 +421,51 @@ fn comparison_md_keeps_a_failure_whole_and_explains_its_columns() {
     assert!(md.contains("(run): passages simulated in all"), "{md}");
     assert!(md.contains("steps: accepted ΔN steps"), "{md}");
 }
+
+/// The case-1 comparison says "Class 91 above freight" only for a resolved difference: noise
+/// below 0.01 mm and a margin under 10 % are "not significant", a clear reverse is a no.
+#[test]
+fn comparison_md_calls_class91_above_freight_only_beyond_the_noise() {
+    use tracksettle::master::config::{LawName, VehiclePreset};
+    use tracksettle::master::study::{comparison, StudyRun};
+    let dir = tmpdir("comparison-above");
+    let cfg = config("kind = \"fixed\"\ndeltaN = 1000", 20_000, "");
+    let mut m = MockStepper::example(6);
+    let summary = run_loop(&mut m, &cfg, &meta(), &opts(&dir)).unwrap();
+    let run = |preset, mean: f64| {
+        let mut config = cfg.clone();
+        config.vehicle.preset = preset;
+        config.law.name = LawName::Sato;
+        let mut history = read_history(&dir.join("history.csv")).unwrap();
+        for r in &mut history {
+            r.mean = mean;
+        }
+        StudyRun {
+            config,
+            dir: dir.clone(),
+            history,
+            summary: summary.clone(),
+        }
+    };
+    for (class91, freight, verdict) in [
+        (3.3e-7, 4.2e-8, "not significant"),
+        (1.05e-3, 1.0e-3, "not significant"),
+        (1.2e-3, 1.0e-3, "yes"),
+        (1.0e-3, 1.2e-3, "**no**"),
+    ] {
+        let runs = [
+            run(VehiclePreset::Class91, class91),
+            run(VehiclePreset::Freight, freight),
+        ];
+        let md = comparison("case1", &runs, &[], 1.0, 1);
+        let row = md
+            .lines()
+            .find(|l| l.starts_with("| Class 91 above freight at site 1 (Sato) |"))
+            .unwrap_or_else(|| panic!("no row in:\n{md}"));
+        assert!(
+            row.ends_with(&format!("| {verdict} |")),
+            "{class91} against {freight}: {row}"
+        );
+        assert!(md.contains("with both at or above 0.01 mm"), "{md}");
+    }
+}
