@@ -37,13 +37,13 @@ fn preset_values(preset: tracksettle::vehicle::VehiclePreset) -> BTreeMap<String
 }
 
 /// The vehicle a configuration runs (FMU variable, value), the freight preset beneath it.
-fn freight_vehicle(c: &Config) -> BTreeMap<&'static str, f64> {
+fn freight_vehicle(c: &Config) -> BTreeMap<String, f64> {
     let preset = preset_values(tracksettle::vehicle::VehiclePreset::Freight);
     c.vehicle
         .resolved(&preset, "freight.json")
         .unwrap()
         .into_iter()
-        .map(|(f, v)| (f.variable, v))
+        .map(|v| (v.variable, v.value))
         .collect()
 }
 
@@ -287,5 +287,22 @@ fn vehicle_overrides_replace_the_preset_values_and_are_checked() {
     assert!(
         e.contains("freight.json") && e.contains("vehicle.wheelbase"),
         "{e}"
+    );
+    // A vehicle parameter the FMU's preset holds and the configuration has no key for is
+    // set all the same (the preset file says what a vehicle has), named by its entry.
+    let mut more = preset_values(tracksettle::vehicle::VehiclePreset::Freight);
+    more.insert("vehicle.someNewParameter".into(), 7.0);
+    let v = Config::from_toml_str(BASE, "test.toml")
+        .unwrap()
+        .vehicle
+        .resolved(&more, "freight.json")
+        .unwrap();
+    let new = v
+        .iter()
+        .find(|v| v.variable == "vehicle.someNewParameter")
+        .expect("every preset entry is set");
+    assert_eq!(
+        (new.key.as_str(), new.value),
+        ("freight.json: vehicle.someNewParameter", 7.0)
     );
 }

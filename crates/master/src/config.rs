@@ -217,31 +217,55 @@ vehicle_fields! {
     "hertzConstant" "contact.hertzConstant" "N/m^1.5": hertz_constant;
 }
 
+/// One vehicle parameter as the master sets it: the FMU variable, its value, and what an
+/// error names it by (the `[vehicle]` key, or the preset file's entry).
+#[derive(Debug, Clone, PartialEq)]
+pub struct VehicleValue {
+    pub key: String,
+    pub variable: String,
+    pub value: f64,
+}
+
 impl VehicleConfig {
-    /// Every vehicle parameter (FMU variable, value): the preset's values (`preset`, the
-    /// FMU's `resources/vehicles/<preset>.json`, named by `origin` in errors) with the
-    /// configuration's overrides on top.
+    /// Every vehicle parameter the preset holds (`preset`: the FMU's
+    /// `resources/vehicles/<preset>.json`, named by `origin` in errors), with the
+    /// configuration's overrides on top. The preset file, not this crate, says which
+    /// parameters a vehicle has, so one the FMU adds is set too; each `[vehicle]` key must be
+    /// among them.
     pub fn resolved(
         &self,
         preset: &BTreeMap<String, f64>,
         origin: &str,
-    ) -> Result<Vec<(&'static VehicleField, f64)>> {
-        VEHICLE_FIELDS
+    ) -> Result<Vec<VehicleValue>> {
+        for f in VEHICLE_FIELDS {
+            if !preset.contains_key(f.variable) {
+                return Err(Error::input(
+                    origin,
+                    format!(
+                        "has no {}: expected every vehicle parameter of preset {:?}",
+                        f.variable,
+                        self.preset.file_name()
+                    ),
+                ));
+            }
+        }
+        Ok(preset
             .iter()
-            .map(
-                |f| match (f.given)(self).or_else(|| preset.get(f.variable).copied()) {
-                    Some(v) => Ok((f, v)),
-                    None => Err(Error::input(
-                        origin,
-                        format!(
-                            "has no {}: expected every vehicle parameter of preset {:?}",
-                            f.variable,
-                            self.preset.file_name()
-                        ),
-                    )),
-                },
-            )
-            .collect()
+            .map(|(variable, &value)| {
+                match VEHICLE_FIELDS.iter().find(|f| f.variable == variable) {
+                    Some(f) => VehicleValue {
+                        key: format!("vehicle.{}", f.key),
+                        variable: variable.clone(),
+                        value: (f.given)(self).unwrap_or(value),
+                    },
+                    None => VehicleValue {
+                        key: format!("{origin}: {variable}"),
+                        variable: variable.clone(),
+                        value,
+                    },
+                }
+            })
+            .collect())
     }
 }
 

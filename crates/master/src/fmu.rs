@@ -11,7 +11,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, FmuState, InstanceCS};
 use fmi::fmi2::schema::ScalarVariableElement;
 use fmi::traits::{FmiImport, FmiStatus};
 
-use crate::config::{check_law_constant, law_variable, Config, ParamValue, VehicleField};
+use crate::config::{check_law_constant, law_variable, Config, ParamValue, VehicleValue};
 use crate::logger;
 use crate::stepper::{passage_pair_twice, Snapshot, Stepper};
 use crate::{Error, Result};
@@ -338,7 +338,7 @@ impl FmuStepper {
     /// Every vehicle parameter of the configuration's vehicle: the preset's values as the FMU
     /// ships them (`resources/vehicles/<preset>.json`, {variable: value}) and the
     /// configuration's overrides.
-    fn vehicle(&self, cfg: &Config) -> Result<Vec<(&'static VehicleField, f64)>> {
+    fn vehicle(&self, cfg: &Config) -> Result<Vec<VehicleValue>> {
         let file = self
             .info
             .resources
@@ -368,8 +368,8 @@ impl FmuStepper {
     pub fn initialise(&mut self, cfg: &Config) -> Result<()> {
         // Every vehicle parameter, not only those the configuration names: the FMU's own
         // start values are whatever vehicle it was packaged with.
-        for (f, value) in self.vehicle(cfg)? {
-            self.set_by_name(&format!("vehicle.{}", f.key), f.variable, value)?;
+        for v in self.vehicle(cfg)? {
+            self.set_by_name(&v.key, &v.variable, v.value)?;
         }
         self.set_by_name("law.name", "settlement.law", f64::from(cfg.law.name.code()))?;
         for (law, table) in cfg.law.tables() {
