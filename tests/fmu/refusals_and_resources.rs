@@ -92,12 +92,8 @@ fn after_a_failed_cross_check_what_was_set_reads_back() {
 #[test]
 fn a_state_set_fmu_state_would_refuse_is_refused_when_deserialised() {
     let f = Fmu::small("deser-validate");
-    f.init();
+    let (bytes, good) = f.mid_passage_state();
     let d = f.real("passageDuration");
-    assert_eq!(f.step(0.0, 0.5 * d), Fmi2Status::OK);
-    let s = f.get_state();
-    let bytes = f.serialize(s);
-    let good = snapshot::deserialize(&bytes, &f.guid).expect("own bytes decode");
     let before = f.sleepers("settlement");
     // Not running (so the parameter check at decoding is skipped) but with an engine state
     // built for a NaN time step, which no engine can be built for.

@@ -305,12 +305,7 @@ fn a_decodable_state_with_insane_values_is_refused() {
     // saves (as a forged or otherwise damaged file could): refused, naming what is wrong.
     use tracksettle::fmi2::snapshot;
     let f = Fmu::small("ser-insane");
-    f.init();
-    let d = f.real("passageDuration");
-    assert_eq!(f.step(0.0, 0.5 * d), Fmi2Status::OK);
-    let s = f.get_state();
-    let bytes = f.serialize(s);
-    let good = snapshot::deserialize(&bytes, &f.guid).expect("own bytes decode");
+    let (bytes, good) = f.mid_passage_state();
     let cases: [(&str, Forge); 4] = [
         ("vehicle.axleLoad", |d| {
             d.model.params.vehicle.axle_load = f64::NAN

@@ -73,34 +73,35 @@ fn nanosecond_truncated_steps_finish_every_passage() {
     );
 }
 
+/// An initialised small-track FMU with a coarse time step (short passages to run many) at
+/// the large start time 2e5 s (where floating-point drift shows early): with its resources
+/// directory, the start time and passageDuration.
+fn coarse_at_large_start(tag: &str) -> (std::path::PathBuf, Fmu, f64, f64) {
+    let (dir, cfg) = resources(tag, &default_small());
+    let f = Fmu::new(&dir, &cfg);
+    assert_eq!(f.set_real("solver.timeStep", 5e-3), Fmi2Status::OK);
+    let start = 2.0e5;
+    assert_eq!(f.setup(start), Fmi2Status::OK);
+    assert_eq!(f.enter(), Fmi2Status::OK);
+    assert_eq!(f.exit(), Fmi2Status::OK, "{:?}", f.messages());
+    let d = f.real("passageDuration");
+    (dir, f, start, d)
+}
+
 #[test]
 fn a_product_time_grid_over_ten_thousand_passages_finishes_every_passage() {
     // fmpy.simulate_fmu: t_k = start + k·h with h = passageDuration; the FMU's own passage
     // grid is a running sum, which drifts from the product. A large start time makes the
     // drift show within 10 000 passages (at start 0 it needs more), a large time step keeps
     // the test short.
-    let (dir, cfg) = resources("grid", &default_small());
-    let f = Fmu::new(&dir, &cfg);
-    assert_eq!(f.set_real("solver.timeStep", 5e-3), Fmi2Status::OK);
-    let start = 2.0e5;
-    assert_eq!(f.setup(start), Fmi2Status::OK);
-    assert_eq!(f.enter(), Fmi2Status::OK);
-    assert_eq!(f.exit(), Fmi2Status::OK, "{:?}", f.messages());
-    let d = f.real("passageDuration");
+    let (_dir, f, start, d) = coarse_at_large_start("grid");
     let points: Vec<f64> = (0..=10_000).map(|k| start + k as f64 * d).collect();
     step_along(&f, &points, |k| k as i32 + 1);
 }
 
 #[test]
 fn one_step_over_ten_thousand_passages_finishes_them_all() {
-    let (dir, cfg) = resources("long", &default_small());
-    let f = Fmu::new(&dir, &cfg);
-    assert_eq!(f.set_real("solver.timeStep", 5e-3), Fmi2Status::OK);
-    let start = 2.0e5;
-    assert_eq!(f.setup(start), Fmi2Status::OK);
-    assert_eq!(f.enter(), Fmi2Status::OK);
-    assert_eq!(f.exit(), Fmi2Status::OK, "{:?}", f.messages());
-    let d = f.real("passageDuration");
+    let (_dir, f, start, d) = coarse_at_large_start("long");
     assert_eq!(
         f.step(start, 10_000.0 * d),
         Fmi2Status::OK,

@@ -306,6 +306,19 @@ impl Fmu {
         s
     }
 
+    /// Initialise, step half a passage and save the FMU state there: its serialized bytes
+    /// and their decoding (the data forged-state tests edit).
+    pub fn mid_passage_state(&self) -> (Vec<u8>, tracksettle::fmi2::snapshot::FmuStateData) {
+        self.init();
+        let d = self.real("passageDuration");
+        assert_eq!(self.step(0.0, 0.5 * d), Fmi2Status::OK);
+        let s = self.get_state();
+        let bytes = self.serialize(s);
+        let data =
+            tracksettle::fmi2::snapshot::deserialize(&bytes, &self.guid).expect("own bytes decode");
+        (bytes, data)
+    }
+
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut n = 0usize;
         assert_eq!(
